@@ -16,7 +16,7 @@ def data_root() -> Path:
     under ``engine/_data``.
     """
     for candidate in (_PACKAGE / "_data", _PACKAGE.parent):
-        if (candidate / "schemas" / "tree.schema.json").is_file():
+        if (candidate / "schemas").is_dir() and (candidate / "trees").is_dir():
             return candidate
     raise FileNotFoundError("bt-action's data files (schemas/, trees/, domains/) are missing; reinstall")
 

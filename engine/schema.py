@@ -16,6 +16,34 @@ from .resources import schemas_dir
 from .source import Document, pointer_join
 
 SCHEMA_NAMES = ("tree", "prompts", "domain", "cases")
+TREE_ID = "https://bt-action.dev/schemas/tree.schema.json"
+TREE_TOP: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "$id": TREE_ID,
+    "title": "bt-action tree",
+    "description": "A behaviour tree in YAML: its root node, named subtrees, blackboard keys and prompts. "
+                   "Generated from the node registry by `bt-action schema tree`.",
+    "type": "object",
+    "required": ["tree", "root"],
+    "additionalProperties": False,
+    "properties": {
+        "tree": {"type": "string", "pattern": "^[a-z][a-z0-9_]*$", "description": "The tree's id."},
+        "description": {"type": "string", "description": "What this tree is for."},
+        "prompts": {"description": "Path of the prompt file (relative to this file), or the prompts inline.",
+                    "oneOf": [{"type": "string"}, {"$ref": "prompts.schema.json"}]},
+        "blackboard": {
+            "type": "object", "description": "Blackboard keys the tree declares, with defaults.",
+            "propertyNames": {"pattern": "^[a-z][a-z0-9_]*$"},
+            "additionalProperties": {
+                "type": ["object", "null"], "additionalProperties": False,
+                "properties": {"description": {"type": "string", "description": "What the key holds."},
+                               "default": {"description": "Value at the start of a session."}}}},
+        "root": {"$ref": "#/$defs/node", "description": "The root node."},
+        "subtrees": {"type": "object", "description": "Subtrees defined once, used with {type: subtree, ref: NAME}.",
+                     "propertyNames": {"pattern": "^[a-z][a-z0-9_]*$"},
+                     "additionalProperties": {"$ref": "#/$defs/node"}},
+    },
+}
 
 
 @cache
@@ -25,12 +53,42 @@ def load_schema(name: str) -> dict[str, Any]:
     return json.loads(path.read_text(encoding="utf-8"))
 
 
+def _resources(extra: dict[str, Any] | None = None) -> Registry:
+    schemas = {n: load_schema(n) for n in SCHEMA_NAMES if (schemas_dir() / f"{n}.schema.json").is_file()}
+    if extra:
+        schemas.update(extra)
+    return Registry().with_resources([(s["$id"], Resource.from_contents(s)) for s in schemas.values()])
+
+
 @cache
 def _validator(name: str) -> Draft202012Validator:
-    resources = [(load_schema(n)["$id"], Resource.from_contents(load_schema(n))) for n in SCHEMA_NAMES
-                 if (schemas_dir() / f"{n}.schema.json").is_file()]
-    registry = Registry().with_resources(resources)
-    return Draft202012Validator(load_schema(name), registry=registry)
+    return Draft202012Validator(load_schema(name), registry=_resources())
+
+
+def tree_schema(registry: Any) -> dict[str, Any]:
+    """The tree schema generated from a node registry (the shipped file is this, for the built-ins)."""
+    manifests = list(registry)
+    defs: dict[str, Any] = {
+        "name": {"type": "string", "minLength": 1,
+                 "description": "Display name; also makes the node's path, so it is unique among siblings."},
+        "children": {"type": "array", "items": {"$ref": "#/$defs/node"},
+                     "description": "Child nodes, ticked in order."},
+        "node": {
+            "title": "node", "type": "object", "required": ["type"],
+            "description": "A behaviour-tree node; `type` picks what it is (see `bt-action nodes`).",
+            "properties": {"type": {"type": "string", "description": "Registered node type.",
+                                    "examples": [m.type for m in manifests]}},
+            "allOf": [{"if": {"properties": {"type": {"const": m.type}}, "required": ["type"]},
+                       "then": {"$ref": f"#/$defs/{m.type}"}} for m in manifests]},
+    }
+    for manifest in manifests:
+        defs[manifest.type] = manifest.params_schema()
+    return {**TREE_TOP, "$defs": defs}
+
+
+def tree_validator(registry: Any) -> Draft202012Validator:
+    schema = tree_schema(registry)
+    return Draft202012Validator(schema, registry=_resources({"tree": schema}))
 
 
 def _pointer(error: ValidationError) -> str:
@@ -78,9 +136,10 @@ def _describe(schema: dict, prop: str) -> str:
     return f"{prop}: {description}" if description else f"add '{prop}'"
 
 
-def validate(doc: Document, schema_name: str) -> list[ConfigError]:
+def validate(doc: Document, schema_name: str,
+             validator: Draft202012Validator | None = None) -> list[ConfigError]:
     """Every schema violation in ``doc``, as positioned errors (empty when valid)."""
     errors: list[ConfigError] = []
-    for error in _validator(schema_name).iter_errors(doc.data):
+    for error in (validator or _validator(schema_name)).iter_errors(doc.data):
         errors.extend(_convert(doc, error))
     return errors

@@ -1,0 +1,81 @@
+"""Checked tree spec -> ``py_trees.trees.BehaviourTree``, with subtrees expanded and test substitutions."""
+
+from __future__ import annotations
+
+import dataclasses
+import fnmatch
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import py_trees
+
+from .registry import NodeRegistry
+from .spec import NodeSpec, TreeSpec
+
+Substitution = Callable[[NodeSpec], py_trees.behaviour.Behaviour]
+
+
+def rebase(spec: NodeSpec, old: str, new: str) -> NodeSpec:
+    """A copy of ``spec`` whose paths start with ``new`` instead of ``old``."""
+    path = new + spec.path[len(old):]
+    return dataclasses.replace(spec, path=path, children=[rebase(c, old, new) for c in spec.children])
+
+
+@dataclass
+class BuiltTree:
+    """A built tree: the py_trees tree, the spec it came from and its behaviours by node path."""
+
+    tree: py_trees.trees.BehaviourTree
+    spec: TreeSpec
+    namespace: str
+    behaviours: dict[str, py_trees.behaviour.Behaviour] = field(default_factory=dict)
+
+    @property
+    def root(self) -> py_trees.behaviour.Behaviour:
+        return self.tree.root
+
+
+class BuildContext:
+    """What node builders may use: the tree, the registry, the blackboard namespace."""
+
+    def __init__(self, tree: TreeSpec, registry: NodeRegistry, namespace: str,
+                 substitutions: dict[str, Substitution] | None = None):
+        self.tree, self.registry, self.namespace = tree, registry, namespace
+        self.substitutions = substitutions or {}
+        self.behaviours: dict[str, py_trees.behaviour.Behaviour] = {}
+
+    def build_node(self, spec: NodeSpec) -> py_trees.behaviour.Behaviour:
+        for pattern, make in self.substitutions.items():
+            if fnmatch.fnmatchcase(spec.path, pattern):
+                behaviour = make(spec)
+                break
+        else:
+            children = [self.build_node(child) for child in spec.children]
+            behaviour = self.registry.get(spec.type).build(spec, children, self)
+        self.behaviours[spec.path] = behaviour
+        return behaviour
+
+    def build_subtree(self, node: NodeSpec) -> py_trees.behaviour.Behaviour:
+        """Expand ``{type: subtree, ref: X}``: a fresh instance of X, with paths under the subtree node."""
+        ref = node.params["ref"]
+        definition = self.tree.subtrees[ref]
+        return self.build_node(rebase(definition, ref, node.path))
+
+
+def build(tree: TreeSpec, registry: NodeRegistry, substitutions: dict[str, Substitution] | None = None,
+          namespace: str | None = None) -> BuiltTree:
+    """Build a checked tree. Each build has its own blackboard namespace (one per session)."""
+    namespace = namespace or f"/bt_{uuid.uuid4().hex[:8]}"
+    context = BuildContext(tree, registry, namespace, substitutions)
+    root = context.build_node(tree.root)
+    blackboard = py_trees.blackboard.Client(name=f"{tree.name}-defaults", namespace=namespace)
+    for key in tree.blackboard.values():
+        blackboard.register_key(key.name, access=py_trees.common.Access.WRITE)
+        blackboard.set(key.name, key.default)
+    return BuiltTree(py_trees.trees.BehaviourTree(root), tree, namespace, context.behaviours)
+
+
+def tree_defaults(tree: TreeSpec) -> dict[str, Any]:
+    return {key.name: key.default for key in tree.blackboard.values()}

@@ -1,0 +1,95 @@
+"""The only module that knows the phase order: read -> validate -> check -> build.
+
+Each phase collects every error it finds; the next phase runs only when the previous one found none.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import schema, source
+from .build import BuiltTree, Substitution, build
+from .check import check_tree
+from .errors import ConfigError, ConfigErrors
+from .prompts import PromptSet, prompt_set
+from .registry import NodeRegistry, default_registry
+from .spec import TreeSpec, tree_spec
+
+KINDS = ("tree", "domain", "cases", "prompts")
+
+
+def detect_kind(doc: source.Document) -> str | None:
+    """Which kind of file a document is, from its top-level key."""
+    if isinstance(doc.data, dict):
+        for kind in KINDS:
+            if kind in doc.data:
+                return kind
+    return None
+
+
+def _read_prompts(tree_doc: source.Document) -> tuple[PromptSet | None, list[ConfigError]]:
+    value = tree_doc.data.get("prompts")
+    if value is None:
+        return None, []
+    if isinstance(value, dict):
+        return prompt_set(tree_doc, value, base="/prompts"), []
+    path = (tree_doc.path.parent / value)
+    if not path.is_file():
+        return None, [tree_doc.error("/prompts", f"prompt file '{value}' not found",
+                                     f"paths are relative to {tree_doc.path.parent}/")]
+    try:
+        doc = source.read(path)
+    except ConfigErrors as exc:
+        return None, list(exc)
+    errors = schema.validate(doc, "prompts")
+    return (None if errors else prompt_set(doc, doc.data)), errors
+
+
+def load_tree(path: str | Path, registry: NodeRegistry | None = None) -> TreeSpec:
+    """Read, validate and check a tree with its prompts. Raises ``ConfigErrors`` with every error."""
+    registry = registry or default_registry()
+    doc = source.read(path)                                                         # phase 1: read
+    errors = schema.validate(doc, "tree", schema.tree_validator(registry))          # phase 2: validate
+    prompts, prompt_errors = _read_prompts(doc) if not errors else (None, [])
+    errors += prompt_errors
+    if errors:
+        raise ConfigErrors(errors)
+    tree = tree_spec(doc)
+    tree.prompts = prompts
+    errors = check_tree(tree, registry)                                             # phase 3: check
+    if errors:
+        raise ConfigErrors(errors)
+    return tree
+
+
+def load_and_build(path: str | Path, registry: NodeRegistry | None = None,
+                   substitutions: dict[str, Substitution] | None = None) -> BuiltTree:
+    """All four phases: a built py_trees tree, or ``ConfigErrors``."""
+    registry = registry or default_registry()
+    return build(load_tree(path, registry), registry, substitutions)              # phase 4: build
+
+
+def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[ConfigError]:
+    """Every error in one file of any kind (tree, domain, prompts, cases); never raises for config."""
+    try:
+        doc = source.read(path)
+    except ConfigErrors as exc:
+        return list(exc)
+    kind = detect_kind(doc)
+    if kind is None:
+        return [doc.error("", "not a bt-action file: expected a top-level 'tree', 'domain', 'cases' or "
+                              "'prompts' key", "start the file with one of them")]
+    try:
+        if kind == "tree":
+            load_tree(path, registry)
+        elif kind == "domain":
+            from .domain import check_file as check_domain_file
+            return check_domain_file(path)
+        elif kind == "prompts":
+            errors = schema.validate(doc, "prompts")
+            return errors or prompt_set(doc, doc.data).syntax_errors()
+        else:
+            return schema.validate(doc, kind)
+    except ConfigErrors as exc:
+        return list(exc)
+    return []

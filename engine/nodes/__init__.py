@@ -1,0 +1,29 @@
+"""Built-in node types, registered with the same call a plugin uses: ``register(registry)``."""
+
+from __future__ import annotations
+
+from ..registry import NodeManifest, NodeRegistry
+from . import blackboard, composites, decorators
+from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
+from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
+from .planning import Execute, KnowNo, ValidatePlan
+
+LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
+          Execute)
+
+
+def _subtree(spec, children, context):
+    return context.build_subtree(spec)
+
+
+def register(registry: NodeRegistry) -> None:
+    """Register every built-in node type."""
+    composites.register(registry)
+    decorators.register(registry)
+    blackboard.register(registry)
+    registry.register(NodeManifest(
+        "subtree", "subtree", "Insert a subtree defined once under the tree's `subtrees:`.", _subtree,
+        params={"ref": {"type": "string", "description": "Name of the subtree under `subtrees:`."}},
+        required=("ref",)))
+    for cls in LEAVES:
+        registry.register(cls.manifest)

@@ -1,0 +1,3 @@
+prompts:
+  ask:
+    user: Is it ambiguous?

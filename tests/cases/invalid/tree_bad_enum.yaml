@@ -1,0 +1,2 @@
+tree: t
+root: {type: say, text: hi, category: clearr}

@@ -1,0 +1,2 @@
+tree: My Tree
+root: {type: success}

@@ -1,0 +1,4 @@
+tree: t
+root:
+  type: selector
+  children: []

@@ -1,0 +1,6 @@
+tree: t
+root:
+  type: inverter
+  children:
+    - {type: success}
+    - {type: failure}

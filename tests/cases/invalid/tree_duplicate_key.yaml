@@ -1,0 +1,5 @@
+tree: t
+root:
+  type: say
+  text: hello
+  text: again

@@ -1,0 +1,4 @@
+tree: t
+root:
+  type: retry
+  children: [{type: success}]

@@ -1,0 +1,2 @@
+tree: t
+description: no root here

@@ -1,0 +1,3 @@
+tree: t
+prompts: nowhere/prompts.yaml
+root: {type: success}

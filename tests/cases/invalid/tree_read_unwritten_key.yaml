@@ -1,0 +1,4 @@
+tree: t
+blackboard:
+  plan: {description: a plan}
+root: {type: validate_plan, plan: plna}

@@ -1,0 +1,4 @@
+tree: t
+root: {type: success}
+subtrees:
+  orphan: {type: failure}

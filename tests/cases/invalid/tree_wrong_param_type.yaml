@@ -1,0 +1,5 @@
+tree: t
+root:
+  type: retry
+  attempts: three
+  children: [{type: success}]

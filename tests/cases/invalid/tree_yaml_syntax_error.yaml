@@ -1,0 +1,6 @@
+tree: t
+root:
+  type: sequence
+  children:
+    - {type: success
+    - {type: failure}

@@ -1,0 +1,19 @@
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _run_from_repo_root():
+    """Error messages name files relative to the repository root, as a user running from there sees them."""
+    os.chdir(ROOT)
+
+
+@pytest.fixture
+def registry():
+    from engine.registry import default_registry
+
+    return default_registry(plugins=False)
