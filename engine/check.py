@@ -96,12 +96,18 @@ def _subtrees(tree, nodes) -> list[ConfigError]:
         if name not in reachable:
             errors.append(tree.doc.error(f"/subtrees/{name}", f"unused subtree '{name}'",
                                          "reference it with {type: subtree, ref: ...} or remove it", key=True))
-    for cycle in nx.simple_cycles(graph):
+    for cycle in sorted(_rotated(c) for c in nx.simple_cycles(graph)):
         closing = refs[(cycle[-1], cycle[0])]
         loop = " -> ".join([*cycle, cycle[0]])
         errors.append(_err(tree, closing, "ref", f"subtree cycle: {loop}",
                            "a subtree must not include itself"))
     return errors
+
+
+def _rotated(cycle: list[str]) -> list[str]:
+    """A cycle starting at its smallest name, so reports do not depend on graph iteration order."""
+    start = cycle.index(min(cycle))
+    return cycle[start:] + cycle[:start]
 
 
 def _written_keys(nodes, registry) -> set[str]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -453,8 +453,31 @@ def check_domain(doc: Document) -> list[ConfigError]:
         if len(end_with) != len(raw_end):
             end_with = []  # do not judge tasks' endings against a broken rule
 
-    errors += _check_tasks(doc, _mapping(data.get("tasks")), actions, items, limits, end_with)
+    # Steps are checked against what is left once the errors above are set aside, so that one mistake
+    # in an action or an item is not reported again at every step that uses it.
+    usable_items = {name: item if item.kind in kinds else replace(item, kind=None)
+                    for name, item in items.items()}
+    usable_actions = {name: _usable(action, kinds, items) for name, action in actions.items()}
+    errors += _check_tasks(doc, _mapping(data.get("tasks")), usable_actions, usable_items, limits,
+                           end_with)
     return errors
+
+
+def _usable(action: Action | None, kinds: Mapping[str, str], items: Mapping[str, Item]
+            ) -> Action | None:
+    """``action`` without the restrictions that are themselves wrong (already reported)."""
+    if action is None:
+        return None
+    params = []
+    for param in action.params:
+        if any(kind not in kinds for kind in param.kinds):
+            param = replace(param, kinds=())
+        if any(item not in items for item in param.one_of):
+            param = replace(param, one_of=())
+        if param.min is not None and param.max is not None and param.min > param.max:
+            param = replace(param, min=None, max=None)
+        params.append(param)
+    return replace(action, params=tuple(params))
 
 
 def _check_items(doc: Document, raw_items: dict, items: dict[str, Item], kinds: dict
@@ -492,10 +515,13 @@ def _check_action(doc: Document, base: str, raw: Any, items: dict[str, Item], ki
         return []
     errors = []
     params: dict[str, Param] = {}
+    opaque: set[str] = set()  # parameters too malformed to check (the schema reports them)
     raw_params = raw.get("params", [])
     for index, raw_param in enumerate(raw_params if isinstance(raw_params, list) else []):
         param = _build_param(raw_param)
         if param is None:
+            if isinstance(raw_param, dict) and isinstance(raw_param.get("name"), str):
+                opaque.add(raw_param["name"])
             continue
         where = f"{base}/params/{index}"
         if param.name in params:
@@ -508,7 +534,7 @@ def _check_action(doc: Document, base: str, raw: Any, items: dict[str, Item], ki
         effects = raw.get(section)
         for key, quantity in (effects.items() if isinstance(effects, dict) else []):
             where = pointer_join(f"{base}/{section}", key)
-            errors += _check_effect(doc, where, str(key), quantity, params, items)
+            errors += _check_effect(doc, where, str(key), quantity, params, opaque, items)
     return errors
 
 
@@ -545,12 +571,14 @@ def _check_param(doc: Document, where: str, raw: dict, param: Param, items: dict
 
 
 def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: dict[str, Param],
-                  items: dict[str, Item]) -> list[ConfigError]:
+                  opaque: set[str], items: dict[str, Item]) -> list[ConfigError]:
     errors = []
     refs = [key[1:]] if key.startswith("$") and not key.startswith("${") else _PLACEHOLDER.findall(key)
     bad = False
     for ref in refs:
-        if ref not in params:
+        if ref in opaque:
+            bad = True
+        elif ref not in params:
             hint = did_you_mean(f"${ref}", [f"${p}" for p, v in params.items() if v.type == "item"])
             errors.append(doc.error(where, f"unknown parameter '${ref}'", hint, key=True))
             bad = True
@@ -576,7 +604,9 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
 
     if isinstance(quantity, str) and quantity.startswith("$"):
         ref = quantity[1:]
-        if ref not in params:
+        if ref in opaque:
+            pass
+        elif ref not in params:
             hint = did_you_mean(quantity, [f"${p}" for p, v in params.items() if v.type == "number"])
             errors.append(doc.error(where, f"unknown parameter {quantity!r}", hint))
         elif params[ref].type != "number":

@@ -147,28 +147,25 @@ subtrees:
             category: infeasible
             text: "I'm sorry, but I can't do that. {{ decline_reason }}"
           - {type: await_user, name: wait after decline}
-      - type: sequence
+      - type: selector
         name: propose plan
         children:
-          - {type: llm_json, name: generate plan, prompt: generate_plan, schema: plan, output: plan}
-          - type: selector
-            name: check plan
+          - type: sequence
+            name: plan passes
             children:
-              - type: sequence
-                name: plan passes
-                children:
-                  - {type: validate_plan, name: check new plan, plan: plan, errors: plan_errors}
-                  - {type: llm_text, name: explain plan, prompt: explain_plan, output: reply}
-                  - {type: say, name: say plan, text: "{{ reply }}", category: modification}
-                  - {type: await_user, name: wait for confirmation}
-              - type: sequence
-                name: plan fails
-                children:
-                  - {type: unset_key, name: discard plan, key: plan}
-                  - type: say
-                    name: report failure
-                    category: modification
-                    text: >-
-                      I ran into a problem while putting the steps together, so I can't do that as it
-                      is. Would you like me to try again, or shall I do something else?
-                  - {type: await_user, name: wait after failure}
+              - {type: llm_json, name: generate plan, prompt: generate_plan, schema: plan, output: plan}
+              - {type: validate_plan, name: check new plan, plan: plan, errors: plan_errors}
+              - {type: llm_text, name: explain plan, prompt: explain_plan, output: reply}
+              - {type: say, name: say plan, text: "{{ reply }}", category: modification}
+              - {type: await_user, name: wait for confirmation}
+          - type: sequence
+            name: plan fails
+            children:
+              - {type: unset_key, name: discard plan, key: plan}
+              - type: say
+                name: report failure
+                category: modification
+                text: >-
+                  I ran into a problem while putting the steps together, so I can't do that as it
+                  is. Would you like me to try again, or shall I do something else?
+              - {type: await_user, name: wait after failure}

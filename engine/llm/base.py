@@ -1,0 +1,216 @@
+"""The LLM interface the nodes use: yes/no, letter choice, text and JSON, all built on one ``raw`` call.
+
+Back ends (litellm, replay cassettes, scripted test doubles) implement only ``raw``; scoring and strict
+parsing live here, once. ``Gateway`` adds what a session needs around any back end: a per-turn call
+budget, an in-session cache of identical calls and a record of every call.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import EngineError
+
+YES = ("yes",)
+NO = ("no",)
+
+
+class LLMError(EngineError):
+    """An LLM call that gave no usable answer. ``kind``: provider, timeout, unparseable, budget, missing."""
+
+    def __init__(self, kind: str, message: str):
+        self.kind = kind
+        super().__init__(f"{kind}: {message}")
+
+
+@dataclass
+class Raw:
+    """What a back end returns: the text, and per generated token the top log-probabilities (if any)."""
+
+    text: str
+    top_logprobs: list[dict[str, float]] | None = None
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+
+
+@dataclass
+class Call:
+    """One LLM call as recorded on the trace and in the transcript."""
+
+    node: str
+    kind: str
+    prompt_hash: str
+    seconds: float
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    cached: bool = False
+    text: str = ""
+    p_yes: float | None = None
+    probs: dict[str, float] | None = None
+    error: str | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {k: v for k, v in self.__dict__.items() if v is not None}
+
+
+def prompt_hash(messages: list[dict[str, str]], **options: Any) -> str:
+    blob = json.dumps({"messages": messages, "options": options}, sort_keys=True, ensure_ascii=False)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+class Backend:
+    """A model that answers chat messages. Subclasses implement ``raw``."""
+
+    model: str = "?"
+    has_logprobs: bool = False
+
+    def raw(self, node: str, messages: list[dict[str, str]], *, max_tokens: int, logprobs: bool = False,
+            schema: dict[str, Any] | None = None) -> Raw:
+        raise NotImplementedError
+
+
+def _first_word(text: str) -> str:
+    match = re.match(r"\W*([A-Za-z]+)", text)
+    return match.group(1).lower() if match else ""
+
+
+def _mass(top: dict[str, float], words: tuple[str, ...]) -> float:
+    return sum(math.exp(lp) for token, lp in top.items() if token.strip().lower() in words)
+
+
+def score_yes_no(raw: Raw) -> float:
+    """P(yes) from the first token's distribution, or 1/0 from a strictly parsed 'yes'/'no'."""
+    if raw.top_logprobs:
+        first = raw.top_logprobs[0]
+        yes, no = _mass(first, YES), _mass(first, NO)
+        if yes + no > 0:
+            return yes / (yes + no)
+    word = _first_word(raw.text)
+    if word in YES:
+        return 1.0
+    if word in NO:
+        return 0.0
+    raise LLMError("unparseable", f"expected 'yes' or 'no', got {raw.text[:60]!r}")
+
+
+def score_letters(raw: Raw, letters: list[str]) -> dict[str, float]:
+    """Normalised probability of each option letter, from the first token or a strictly parsed letter."""
+    if raw.top_logprobs:
+        first = raw.top_logprobs[0]
+        mass = {letter: sum(math.exp(lp) for t, lp in first.items() if t.strip().upper() == letter)
+                for letter in letters}
+        total = sum(mass.values())
+        if total > 0:
+            return {letter: p / total for letter, p in mass.items()}
+    match = re.match(r"\W*([A-Za-z])\b", raw.text)
+    letter = match.group(1).upper() if match else ""
+    if letter in letters:
+        return {x: float(x == letter) for x in letters}
+    raise LLMError("unparseable", f"expected one of the letters {', '.join(letters)}, got {raw.text[:60]!r}")
+
+
+def parse_json(raw: Raw, schema: dict[str, Any]) -> Any:
+    """The JSON object in the answer, validated against ``schema``."""
+    from jsonschema import Draft202012Validator
+
+    text = raw.text.strip()
+    text = re.sub(r"^```(?:json)?\s*|\s*```$", "", text)
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise LLMError("unparseable", f"not valid JSON ({exc.msg} at char {exc.pos})") from None
+    problems = sorted(Draft202012Validator(schema).iter_errors(value), key=lambda e: list(e.path))
+    if problems:
+        where = "/".join(map(str, problems[0].path)) or "top level"
+        raise LLMError("unparseable", f"JSON does not match the schema at {where}: {problems[0].message}")
+    return value
+
+
+@dataclass
+class Gateway:
+    """A session's access to its back end: budget per turn, cache, retries on unparseable answers, records.
+
+    Args:
+        backend: the model.
+        budget: most calls in one turn (cache hits are free).
+        retries: extra attempts after an unparseable answer.
+    """
+
+    backend: Backend
+    budget: int = 12
+    retries: int = 1
+    calls: list[Call] = field(default_factory=list)
+    _cache: dict[str, tuple[Raw, Any]] = field(default_factory=dict)
+    _turn_calls: int = 0
+
+    def start_turn(self) -> None:
+        self._turn_calls = 0
+        self.calls = []
+
+    def _ask(self, node: str, kind: str, messages, parse, *, max_tokens: int, logprobs: bool = False,
+             schema: dict | None = None):
+        key = prompt_hash(messages, kind=kind, max_tokens=max_tokens, schema=schema, model=self.backend.model)
+        if key in self._cache:
+            raw, value = self._cache[key]
+            self.calls.append(self._record(node, kind, key, 0.0, raw, value, cached=True))
+            return value, raw
+        last_error: LLMError | None = None
+        for _ in range(1 + self.retries):
+            if self._turn_calls >= self.budget:
+                raise LLMError("budget", f"more than {self.budget} LLM calls in one turn")
+            self._turn_calls += 1
+            started = time.perf_counter()
+            try:
+                raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
+                value = parse(raw)
+            except LLMError as exc:
+                self.calls.append(Call(node, kind, key, time.perf_counter() - started, error=str(exc)))
+                last_error = exc
+                if exc.kind != "unparseable":
+                    raise
+                continue
+            self.calls.append(self._record(node, kind, key, time.perf_counter() - started, raw, value))
+            self._cache[key] = (raw, value)
+            return value, raw
+        raise last_error  # type: ignore[misc]
+
+    @staticmethod
+    def _record(node, kind, key, seconds, raw: Raw, value, cached=False) -> Call:
+        call = Call(node, kind, key, seconds, raw.prompt_tokens, raw.completion_tokens, cached, raw.text)
+        if kind == "yes_no":
+            call.p_yes = round(value, 4)
+        elif kind == "letter":
+            call.probs = {k: round(v, 4) for k, v in value.items()}
+        return call
+
+    def yes_no(self, node: str, messages, reason: bool = False) -> tuple[float, str]:
+        """P(yes), and (when ``reason``) the text after the answer word from the same call."""
+        p, raw = self._ask(node, "yes_no", messages, score_yes_no, max_tokens=48 if reason else 1,
+                           logprobs=True)
+        rest = re.sub(r"^\W*[A-Za-z]+[\s.,:;!-]*", "", raw.text.strip(), count=1) if reason else ""
+        return p, rest.strip()
+
+    def choice(self, node: str, messages, letters: list[str]) -> dict[str, float]:
+        value, _ = self._ask(node, "letter", messages, lambda raw: score_letters(raw, letters), max_tokens=1,
+                             logprobs=True)
+        return value
+
+    def text(self, node: str, messages, max_tokens: int = 160) -> str:
+        def parse(raw: Raw) -> str:
+            if not raw.text.strip():
+                raise LLMError("unparseable", "empty answer")
+            return raw.text.strip()
+
+        value, _ = self._ask(node, "text", messages, parse, max_tokens=max_tokens)
+        return value
+
+    def json(self, node: str, messages, schema: dict[str, Any], max_tokens: int = 400) -> Any:
+        value, _ = self._ask(node, "json", messages, lambda raw: parse_json(raw, schema), max_tokens=max_tokens,
+                             schema=schema)
+        return value
