@@ -7,8 +7,6 @@ import fnmatch
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
-
 import py_trees
 
 from .registry import NodeRegistry
@@ -72,10 +70,7 @@ def build(tree: TreeSpec, registry: NodeRegistry, substitutions: dict[str, Subst
     root = context.build_node(tree.root)
     blackboard = py_trees.blackboard.Client(name=f"{tree.name}-defaults", namespace=namespace)
     for key in tree.blackboard.values():
-        blackboard.register_key(key.name, access=py_trees.common.Access.WRITE)
-        blackboard.set(key.name, key.default)
+        if key.has_default:
+            blackboard.register_key(key.name, access=py_trees.common.Access.WRITE)
+            blackboard.set(key.name, key.default)
     return BuiltTree(py_trees.trees.BehaviourTree(root), tree, namespace, context.behaviours)
-
-
-def tree_defaults(tree: TreeSpec) -> dict[str, Any]:
-    return {key.name: key.default for key in tree.blackboard.values()}

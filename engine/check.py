@@ -25,7 +25,7 @@ def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:
     errors += _types_and_arity(tree, nodes, registry)
     errors += _names(tree, [tree.root, *tree.subtrees.values()])
     errors += _subtrees(tree, nodes)
-    written = _written_keys(nodes, registry) | set(tree.blackboard)
+    written = written_keys(nodes, registry) | set(tree.blackboard)
     errors += _ports(tree, nodes, registry, written)
     errors += _prompts(tree, nodes, registry, written)
     return errors
@@ -110,7 +110,7 @@ def _rotated(cycle: list[str]) -> list[str]:
     return cycle[start:] + cycle[:start]
 
 
-def _written_keys(nodes, registry) -> set[str]:
+def written_keys(nodes, registry) -> set[str]:
     keys = set()
     for node in nodes:
         manifest = registry.get(node.type)

@@ -107,6 +107,140 @@ def cmd_schema(args: argparse.Namespace) -> int:
     return 0
 
 
+def _backend(args: argparse.Namespace):
+    """The LLM back end the flags ask for: a model string, optionally recorded to or replayed from a cassette."""
+    from .llm.replay import RecordingLLM, ReplayLLM
+
+    if args.replay:
+        return ReplayLLM(args.replay)
+    from .llm.provider import LiteLLM
+
+    backend = LiteLLM(args.model, api_base=args.api_base, timeout=args.timeout)
+    return RecordingLLM(backend, args.record) if args.record else backend
+
+
+def _session(args: argparse.Namespace, transcript: str | None):
+    from .session import Session
+
+    return Session(args.tree, args.domain, _backend(args), transcript=transcript, budget=args.budget)
+
+
+def _default_transcript(args: argparse.Namespace) -> str | None:
+    if args.no_transcript:
+        return None
+    if args.transcript:
+        return args.transcript
+    import time as _time
+
+    return f"transcripts/{_time.strftime('%Y%m%d-%H%M%S')}-{Path(str(args.tree)).stem}.jsonl"
+
+
+def _show(reply, name: str, trace: bool) -> None:
+    print(f"{name}: {reply.text}", flush=True)
+    if trace:
+        for note in reply.notes:
+            details = ", ".join(f"{k}={v}" for k, v in note.items() if k != "node")
+            print(f"    . {note['node']}: {details}", flush=True)
+        print(f"    [{reply.category}] {reply.llm_calls} LLM calls, {reply.tokens} tokens, "
+              f"{reply.seconds:.2f} s{' - ' + reply.error if reply.error else ''}", flush=True)
+
+
+class _Thinking:
+    """A spinner on the terminal while the model loads or thinks (nothing when output is piped)."""
+
+    def __init__(self, text: str):
+        self.text, self.status = text, None
+
+    def __enter__(self):
+        if sys.stderr.isatty():
+            from rich.console import Console
+
+            self.status = Console(stderr=True).status(self.text)
+            self.status.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        if self.status:
+            self.status.__exit__(*exc)
+
+
+def _lines(prompt: str):
+    """User turns: an interactive prompt with line editing on a terminal, else one turn per input line."""
+    if sys.stdin.isatty():
+        from prompt_toolkit import PromptSession
+
+        session = PromptSession()
+        while True:
+            try:
+                yield session.prompt(prompt)
+            except EOFError:
+                return
+    else:
+        for line in sys.stdin:
+            yield line.rstrip("\n")
+
+
+def cmd_chat(args: argparse.Namespace) -> int:
+    transcript = _default_transcript(args)
+    with _Thinking("loading the tree, the domain and the model..."):
+        session = _session(args, transcript)
+    name = session.domain.persona.name
+    print(f"{name}: {session.greeting}", flush=True)
+    with session:
+        for text in _lines("you: "):
+            if not text.strip():
+                continue
+            if text.strip().lower() in ("exit", "quit", "/quit", "/exit"):
+                break
+            with _Thinking(f"{name} is thinking..."):
+                reply = session.send(text)
+            _show(reply, name, args.trace)
+    if transcript:
+        print(f"(transcript: {transcript})", file=sys.stderr)
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from .source import read
+
+    script = read(args.script).data or {}
+    turns = script.get("turns") if isinstance(script, dict) else script
+    if not isinstance(turns, list) or not all(isinstance(t, str) for t in turns):
+        raise EngineError(f"{args.script}: expected `turns:` as a list of user messages")
+    args.tree = script.get("tree", args.tree) if isinstance(script, dict) else args.tree
+    args.domain = script.get("domain", args.domain) if isinstance(script, dict) else args.domain
+    session = _session(args, _default_transcript(args))
+    name = session.domain.persona.name
+    replies = []
+    with session:
+        print(f"{name}: {session.greeting}")
+        for text in turns:
+            print(f"you: {text}")
+            reply = session.send(text)
+            _show(reply, name, args.trace)
+            replies.append({"user": text, **reply.as_dict()})
+    if args.output:
+        Path(args.output).write_text(json.dumps(replies, indent=2, default=str) + "\n", encoding="utf-8")
+    return 0
+
+
+def _conversation_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--tree", default="bt_action", help="tree file or shipped tree name (default: bt_action)")
+    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    p.add_argument("--model", default="embedded/smollm2",
+                   help="litellm model string: embedded/smollm2 (default, offline), embedded/PATH.gguf, "
+                        "gpt-4o-mini, ollama/llama3.2, openai/NAME with --api-base ...")
+    p.add_argument("--api-base", help="base URL of an OpenAI-compatible server")
+    p.add_argument("--timeout", type=float, default=60.0, help="seconds per LLM call (default 60)")
+    p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
+    p.add_argument("--trace", action="store_true", help="show each decision, its probability and the LLM cost")
+    p.add_argument("--transcript", help="JSONL transcript file (default: transcripts/DATE-TREE.jsonl)")
+    p.add_argument("--no-transcript", action="store_true", help="write no transcript")
+    cassette = p.add_mutually_exclusive_group()
+    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette file")
+    cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(
         prog="bt-action",
@@ -144,6 +278,21 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("name", choices=["tree", "prompts", "domain", "cases"])
     p.add_argument("--write", action="store_true", help="write it to schemas/NAME.schema.json")
     p.set_defaults(func=cmd_schema)
+
+    p = sub.add_parser("chat", help="talk to the robot (embedded LLM by default, no API key needed)",
+                       description="Talk to the robot through a tree. On a terminal: an interactive prompt with "
+                                   "line editing; otherwise one user turn per input line, ending at end of input. "
+                                   "Type 'exit' to leave.")
+    _conversation_args(p)
+    p.set_defaults(func=cmd_chat)
+
+    p = sub.add_parser("run", help="play a scripted dialogue and print (or save) the replies",
+                       description="Play the user turns of a YAML script (`turns: [...]`, optionally `tree:` and "
+                                   "`domain:`) and print the robot's replies.")
+    p.add_argument("--script", required=True, help="YAML file with `turns:`")
+    p.add_argument("-o", "--output", help="write the replies (with traces) as JSON")
+    _conversation_args(p)
+    p.set_defaults(func=cmd_run)
     return top
 
 

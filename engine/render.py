@@ -19,6 +19,9 @@ subtree use         expanded (default): a dashed cluster ``subtree: NAME`` aroun
 status (optional)   border colour: SUCCESS green, FAILURE red, RUNNING blue, INVALID grey
 ==================  ===============================================================================
 
+Siblings are drawn left to right in YAML order (their priority); where a subtree cluster lies below,
+invisible clusters keep Graphviz from reordering them.
+
 Node ids are the node paths (the ones errors and traces use). A subtree's nodes get the path of the
 subtree node as prefix, exactly as ``engine.build`` names their behaviours, so two uses of one subtree
 have distinct ids and a trace's ``{path: status}`` colours the right copy.
@@ -62,7 +65,8 @@ STYLES: dict[str, tuple[str, str, str]] = {
     "unknown": ("ellipse", "dashed", "white"),
 }
 
-LEGEND = (  # (category, label); one row each
+LEGEND_COLUMNS = 3
+LEGEND = (  # (category, label), drawn LEGEND_COLUMNS to a row
     ("selector", "selector\n(fallback)"),
     ("sequence", "sequence"),
     ("parallel", "parallel"),
@@ -147,10 +151,15 @@ def _scalar(value: Any) -> str:
 
 
 def _excerpt(text: str, limit: int = EXCERPT) -> str:
+    """The start of a text on one line; a Jinja2 tag is kept whole or left out, never cut in half."""
     text = " ".join(str(text).split())
-    if len(text) > limit:
-        text = text[:limit - 3].rstrip() + "..."
-    return text
+    if len(text) <= limit:
+        return text
+    cut = text[:limit - 3]
+    opened = max(cut.rfind("{{"), cut.rfind("{%"), cut.rfind("{#"))
+    if opened > max(cut.rfind("}}"), cut.rfind("%}"), cut.rfind("#}")):
+        cut = cut[:opened]
+    return cut.rstrip() + "..."
 
 
 def _prompt(view: _View) -> str | None:
@@ -290,6 +299,8 @@ def _emit(view: _View, status, out: list[str], edges: list[tuple[str, str]], dep
     # invisible cluster of its own.
     wrap = len(view.children) > 1 and any(_has_cluster(child) for child in view.children)
     for child in view.children:
+        slot = len(edges)  # edges in pre-order: this one before the child's own
+        edges.append((node_id, ""))
         if wrap and not child.expanded:
             out.append(f"{pad}subgraph {_quote_id('cluster_order:' + child.spec.path)} {{")
             out.append(f"{pad}  graph [{_attrs({'style': 'invis', 'label': '', 'margin': 0})}];")
@@ -297,7 +308,7 @@ def _emit(view: _View, status, out: list[str], edges: list[tuple[str, str]], dep
             out.append(f"{pad}}}")
         else:
             child_id = _emit(child, status, out, edges, depth, seen)
-        edges.append((node_id, child_id))
+        edges[slot] = (node_id, child_id)
     return node_id
 
 
@@ -318,9 +329,12 @@ def _legend(out: list[str], status: dict[str, Any] | None) -> None:
             attributes = {"label": state, "shape": "box", "style": "rounded", "color": STATUS_COLOURS[state],
                           "penwidth": 3}
             out.append(f"    {_quote_id(node_id)} [{_attrs(attributes)}];")
-    # one column, kept in order by invisible edges
-    for a, b in zip(ids, ids[1:]):
-        out.append(f"    {_quote_id(a)} -> {_quote_id(b)} [style=invis];")
+    # a grid, LEGEND_COLUMNS to a row, kept in order by invisible edges
+    rows = [ids[i:i + LEGEND_COLUMNS] for i in range(0, len(ids), LEGEND_COLUMNS)]
+    for row in rows:
+        out.append(f"    {{ rank=same; {' -> '.join(_quote_id(i) for i in row)} [style=invis]; }}")
+    for upper, lower in zip(rows, rows[1:]):
+        out.append(f"    {_quote_id(upper[0])} -> {_quote_id(lower[0])} [style=invis];")
     out.append("  }")
 
 

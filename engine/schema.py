@@ -38,6 +38,8 @@ TREE_TOP: dict[str, Any] = {
                 "type": ["object", "null"], "additionalProperties": False,
                 "properties": {"description": {"type": "string", "description": "What the key holds."},
                                "default": {"description": "Value at the start of a session."}}}},
+        "on_error": {"type": "string", "description": "What the robot says when an LLM call fails "
+                     "(provider error, timeout, unusable answer, call budget); the turn then ends."},
         "root": {"$ref": "#/$defs/node", "description": "The root node."},
         "subtrees": {"type": "object", "description": "Subtrees defined once, used with {type: subtree, ref: NAME}.",
                      "propertyNames": {"pattern": "^[a-z][a-z0-9_]*$"},

@@ -51,6 +51,7 @@ class BlackboardKey:
     description: str = ""
     default: Any = None
     pointer: str = ""
+    has_default: bool = False
 
 
 @dataclass
@@ -100,5 +101,5 @@ def tree_spec(doc: Document) -> TreeSpec:
     for key, value in (data.get("blackboard") or {}).items():
         value = value or {}
         keys[key] = BlackboardKey(key, value.get("description", ""), value.get("default"),
-                                  pointer_join("/blackboard", key))
+                                  pointer_join("/blackboard", key), "default" in value)
     return TreeSpec(str(data["tree"]), doc, root, subtrees, keys, description=data.get("description", ""))

@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import re
+
+from py_trees.common import Status
+
+from ..plan import check_plan, parse_plan
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
-from .llm import CATEGORIES
+from .llm import CATEGORIES, LLMCheck
 
 CATEGORY = {"enum": CATEGORIES, "description": "The category this reply settles the turn as."}
 
@@ -14,14 +19,18 @@ CATEGORY = {"enum": CATEGORIES, "description": "The category this reply settles 
               "category": CATEGORY},
       required=("text",), template_params=("text",))
 class Say(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        self.runtime.say(self.runtime.render(self, self.params["text"]), self.params.get("category"))
+        return Status.SUCCESS
 
 
 @leaf("await_user", "action",
       "End the turn and wait for the user's next message (RUNNING); the next message ticks the tree "
       "again from the root.")
 class AwaitUser(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        self.runtime.turn.waiting = True
+        return Status.RUNNING
 
 
 @leaf("confirm", "condition",
@@ -31,8 +40,8 @@ class AwaitUser(EngineBehaviour):
                             "description": "Fixed P(yes) threshold; overrides calibration (default 0.5)."}},
       required=("prompt",), prompt_params=("prompt",),
       ports=(Port("output", "out", "Where to store P(agree)."),), llm=True)
-class Confirm(EngineBehaviour):
-    pass
+class Confirm(LLMCheck):
+    """A yes/no check about the user's answer to a proposal (same scoring as ``llm_check``)."""
 
 
 @leaf("single_prompt", "action",
@@ -44,4 +53,45 @@ class Confirm(EngineBehaviour):
                            "description": "Check a JSON plan before executing it (the paper's baseline does not)."}},
       required=("prompt",), prompt_params=("prompt",), llm=True)
 class SinglePrompt(EngineBehaviour):
-    pass
+    START = re.compile(r"start the task for:?\s*['\"]?([^'\".!\n]+)", re.IGNORECASE)
+
+    def run(self) -> Status:
+        runtime = self.runtime
+        reply = runtime.llm.text(self.path, runtime.messages(self, self.params["prompt"]), 600)
+        spoken, plan = self._split(reply)
+        task = None
+        match = self.START.search(spoken)
+        if plan is None and match:
+            task = runtime.domain.find_task(match.group(1).strip())
+        if plan is not None:
+            if self.params.get("validate") and not check_plan(plan, runtime.domain).valid:
+                runtime.say(spoken + " But I found a problem with those steps, so I will not do them.",
+                            "modification")
+                return self._wait()
+            runtime.say(spoken + " I will now follow the steps to do this.", "modification")
+            runtime.execute(self, plan, None, "modification")
+            return Status.SUCCESS
+        if task is not None:
+            runtime.say(spoken, "clear")
+            runtime.execute(self, None, task, "clear")
+            return Status.SUCCESS
+        runtime.say(spoken, "ambiguous" if "?" in spoken else "infeasible")
+        return self._wait()
+
+    def _wait(self) -> Status:
+        self.runtime.turn.waiting = True
+        return Status.RUNNING
+
+    @staticmethod
+    def _split(reply: str):
+        """The spoken part and the JSON plan (if the reply carries one), as the paper's baseline does."""
+        start, end = reply.find("{"), reply.rfind("}")
+        if start < 0 or end < start:
+            return reply, None
+        try:
+            plan = parse_plan(reply[start:end + 1])
+        except ValueError:
+            return reply[:start].strip() or reply, None
+        spoken = re.split(r"here(?:'|’)?s? is the new sequence|here(?:'|’)s the new sequence", reply[:start],
+                          flags=re.IGNORECASE)[0].strip()
+        return spoken, plan

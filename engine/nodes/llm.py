@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from py_trees.common import Status
+
+from ..llm.base import LLMError
+from ..plan import edit_schema, plan_schema
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
 
@@ -21,7 +25,18 @@ CATEGORIES = ["clear", "ambiguous", "modification", "infeasible", "fallback"]
              Port("reason", "out", "Also generate a one-sentence reason after the answer, in the same call, "
                                    "and store it here.")), llm=True)
 class LLMCheck(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        messages = self.runtime.messages(self, self.params["prompt"])
+        p_yes, reason = self.runtime.llm.yes_no(self.path, messages, reason="reason" in self.params)
+        threshold, source = self.runtime.threshold(self)
+        decision = p_yes >= threshold
+        self.write("output", decision)
+        if "reason" in self.params:
+            self.write("reason", reason)
+        self.runtime.note(self, p_yes=round(p_yes, 4), threshold=threshold, threshold_source=source,
+                          decision=decision)
+        self.feedback_message = f"P(yes)={p_yes:.3f} {'>=' if decision else '<'} {threshold:.3f} ({source})"
+        return Status.SUCCESS if decision else Status.FAILURE
 
 
 @leaf("llm_choice", "action",
@@ -33,7 +48,16 @@ class LLMCheck(EngineBehaviour):
       ports=(Port("options_from", "in", "Key holding the list of options."),
              Port("output", "out", "Where to write the chosen option.", "choice")), llm=True)
 class LLMChoice(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        options = self.params.get("options") or self.read("options_from") or []
+        letters = [chr(ord("A") + i) for i in range(len(options))]
+        listed = [{"letter": letter, "title": str(option)} for letter, option in zip(letters, options)]
+        messages = self.runtime.messages(self, self.params["prompt"], {"options": listed})
+        probs = self.runtime.llm.choice(self.path, messages, letters)
+        best = max(letters, key=lambda letter: probs[letter])
+        self.write("output", options[letters.index(best)])
+        self.runtime.note(self, probs=probs, choice=best)
+        return Status.SUCCESS
 
 
 @leaf("llm_text", "action", "Let the LLM write text (a question, an explanation) and store it.",
@@ -43,7 +67,10 @@ class LLMChoice(EngineBehaviour):
       required=("prompt",), prompt_params=("prompt",),
       ports=(Port("output", "out", "Where to store the text.", "reply"),), llm=True)
 class LLMText(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        messages = self.runtime.messages(self, self.params["prompt"])
+        self.write("output", self.runtime.llm.text(self.path, messages, self.params.get("max_tokens", 160)))
+        return Status.SUCCESS
 
 
 @leaf("llm_json", "action",
@@ -56,4 +83,18 @@ class LLMText(EngineBehaviour):
              Port("feedback", "in", "Key with the checker's messages from the last attempt.", "plan_errors")),
       llm=True)
 class LLMJson(EngineBehaviour):
-    pass
+    def run(self) -> Status:
+        domain = self.runtime.domain
+        schema = plan_schema(domain) if self.params["schema"] == "plan" else edit_schema(domain)
+        errors = self.read("feedback") or []
+        messages = self.runtime.messages(self, self.params["prompt"], {"errors": errors})
+        try:
+            value = self.runtime.llm.json(self.path, messages, schema)
+        except LLMError as exc:
+            if exc.kind != "unparseable":
+                raise
+            self.write("feedback", [str(exc)])
+            self.runtime.note(self, error=str(exc))
+            return Status.FAILURE
+        self.write("output", value)
+        return Status.SUCCESS

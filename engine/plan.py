@@ -1,0 +1,134 @@
+"""Plans: parsing the paper's JSON sequence format (and ours) and checking them against a domain."""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+from .domain import Domain, parse_call
+
+
+@dataclass
+class Plan:
+    """An ordered list of call strings such as ``toast_bread(2)``, with an optional title."""
+
+    steps: list[str]
+    title: str = ""
+
+    def as_json(self) -> dict[str, Any]:
+        """The paper's format: ``{"sequence": [{"step": "1", "action": "toast_bread(2)"}, ...]}``."""
+        out: dict[str, Any] = {"sequence": [{"step": str(i), "action": a} for i, a in enumerate(self.steps, 1)]}
+        if self.title:
+            out["title"] = self.title
+        return out
+
+
+@dataclass
+class Problem:
+    step: int  # 1-based; 0 for the plan as a whole
+    message: str
+
+    def __str__(self) -> str:
+        return f"step {self.step}: {self.message}" if self.step else self.message
+
+
+@dataclass
+class Report:
+    plan: Plan
+    problems: list[Problem] = field(default_factory=list)
+
+    @property
+    def valid(self) -> bool:
+        return not self.problems
+
+    def messages(self) -> list[str]:
+        return [str(p) for p in self.problems]
+
+
+def parse_plan(value: Any) -> Plan:
+    """A plan from the paper's JSON format, ``{"steps": [...]}``, a list of calls, or JSON text.
+
+    Raises ``ValueError`` saying what is wrong with the shape.
+    """
+    if isinstance(value, str):
+        try:
+            value = json.loads(value)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"not valid JSON: {exc.msg}") from None
+    if isinstance(value, list):
+        return Plan([_action_text(v, i) for i, v in enumerate(value, 1)])
+    if not isinstance(value, dict):
+        raise ValueError("a plan is an object with a 'sequence' (or 'steps') list")
+    steps = value.get("sequence", value.get("steps"))
+    if not isinstance(steps, list):
+        raise ValueError("a plan needs a 'sequence' list of steps")
+    return Plan([_action_text(v, i) for i, v in enumerate(steps, 1)], str(value.get("title", "")))
+
+
+def _action_text(entry: Any, index: int) -> str:
+    if isinstance(entry, str):
+        return entry
+    if isinstance(entry, dict) and isinstance(entry.get("action"), str):
+        return entry["action"]
+    raise ValueError(f"step {index}: expected {{'step': '{index}', 'action': 'name(args)'}}, got {entry!r}")
+
+
+def check_plan(plan: Plan, domain: Domain) -> Report:
+    """Every problem of a plan: actions, argument counts, types and bounds, length, and how it ends."""
+    report = Report(plan)
+    if not plan.steps:
+        report.problems.append(Problem(0, "the plan has no steps"))
+        return report
+    if len(plan.steps) > domain.limits.max_steps:
+        report.problems.append(Problem(0, f"the plan has {len(plan.steps)} steps; at most "
+                                          f"{domain.limits.max_steps} are allowed"))
+    for index, text in enumerate(plan.steps, 1):
+        for problem in domain.check_call(text):
+            hint = f" ({problem.hint})" if problem.hint else ""
+            report.problems.append(Problem(index, f"{text}: {problem.message}{hint}"))
+    if domain.plan_end:
+        try:
+            last = parse_call(plan.steps[-1])[0]
+        except ValueError:
+            last = None
+        if last not in domain.plan_end:
+            report.problems.append(Problem(len(plan.steps), "the plan must end with "
+                                           + " or ".join(f"{a}()" for a in domain.plan_end)))
+    return report
+
+
+def plan_schema(domain: Domain, max_steps: int | None = None) -> dict[str, Any]:
+    """JSON Schema for a generated plan; its action pattern admits only the domain's action names, so a
+    grammar-constrained model cannot invent an action."""
+    names = "|".join(re.escape(a) for a in sorted(domain.actions))
+    return {
+        "type": "object",
+        "required": ["sequence"],
+        "additionalProperties": False,
+        "properties": {
+            "title": {"type": "string", "maxLength": 80},
+            "sequence": {
+                "type": "array", "minItems": 1, "maxItems": max_steps or domain.limits.max_steps,
+                "items": {"type": "object", "required": ["step", "action"], "additionalProperties": False,
+                          "properties": {"step": {"type": "string", "pattern": "^[0-9]{1,2}$"},
+                                         "action": {"type": "string",
+                                                    "pattern": rf"^({names})\([a-z0-9_, ]*\)$"}}}},
+        },
+    }
+
+
+def edit_schema(domain: Domain) -> dict[str, Any]:
+    """JSON Schema of an intended edit of a known task, constrained to the domain's names."""
+    items = sorted(domain.items)
+    change = {"type": "array", "items": {"enum": items}, "maxItems": 6}
+    return {
+        "type": "object", "required": ["base_task"], "additionalProperties": False,
+        "properties": {
+            "base_task": {"enum": sorted(domain.tasks)},
+            "remove": change, "add": change,
+            "scale": {"type": "object", "additionalProperties": {"type": "integer", "minimum": 1,
+                                                                 "maximum": domain.limits.max_quantity}},
+        },
+    }

@@ -1,0 +1,116 @@
+"""What a node sees while it ticks: the session's LLM gateway, domain, prompts, history and the turn."""
+
+from __future__ import annotations
+
+import logging
+import sys
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from .domain import Domain, Task
+from .llm.base import Gateway
+from .plan import Plan
+from .prompts import PromptSet, render
+
+log = logging.getLogger("bt_action")
+
+
+@dataclass
+class Message:
+    role: str  # "robot" or "user"
+    content: str
+    time: float
+
+
+@dataclass
+class Turn:
+    """What happened during one user turn; becomes the ``Reply``."""
+
+    said: list[str] = field(default_factory=list)
+    category: str | None = None
+    plan: Plan | None = None
+    task: Task | None = None
+    done: bool = False
+    waiting: bool = False
+    notes: list[dict[str, Any]] = field(default_factory=list)
+
+
+class Executor(Protocol):
+    """Runs what the tree decided: a known task or a validated plan (the robot program's side)."""
+
+    def execute(self, plan: Plan, task: Task | None, domain: Domain) -> None: ...
+
+
+class LogExecutor:
+    """The default executor: prints the steps (to stderr) and logs them; a real robot plugs in its own."""
+
+    def __init__(self, stream=None):
+        self.stream = stream
+
+    def execute(self, plan: Plan, task: Task | None, domain: Domain) -> None:
+        title = task.title if task else (plan.title or "new plan")
+        log.info("executing %s: %s", title, "; ".join(plan.steps))
+        stream = self.stream or sys.stderr
+        print(f"[executor] {title}: " + " -> ".join(plan.steps), file=stream, flush=True)
+
+
+def history_text(history: list[Message]) -> str:
+    """The conversation as prompt text, labelled by each message's real role."""
+    label = {"robot": "Robot", "user": "User"}
+    return "\n".join(f"{label.get(m.role, m.role)}: {m.content}" for m in history)
+
+
+class Runtime:
+    """The services one session gives its nodes (``setup(runtime=...)``)."""
+
+    def __init__(self, session: Any):
+        self.session = session
+        self.domain: Domain = session.domain
+        self.prompts: PromptSet | None = session.tree_spec.prompts
+        self.llm: Gateway = session.gateway
+        self.executor: Executor = session.executor
+        self.turn = Turn()
+
+    def variables(self, node: Any, extra: dict[str, Any] | None = None) -> dict[str, Any]:
+        """Template variables: history, user_input, domain, every blackboard key, and the node's extras."""
+        session = self.session
+        values = {"history": history_text(session.history), "user_input": session.last_user_input,
+                  "domain": session.domain_context, **session.blackboard_values()}
+        values.update({name: None for name in node.manifest.template_vars})
+        values.update(extra or {})
+        return values
+
+    def messages(self, node: Any, prompt: str, extra: dict[str, Any] | None = None) -> list[dict[str, str]]:
+        return self.prompts.messages(prompt, self.variables(node, extra))
+
+    def render(self, node: Any, template: str, extra: dict[str, Any] | None = None) -> str:
+        return render(template, self.variables(node, extra))
+
+    def say(self, text: str, category: str | None = None) -> None:
+        text = " ".join(text.split())
+        if text:
+            self.turn.said.append(text)
+            self.session.add_message("robot", text)
+        if category:
+            self.turn.category = category
+
+    def execute(self, node: Any, plan: Plan | None, task: Task | None, category: str | None) -> None:
+        """Hand a known task or a plan to the executor; the conversation's task is then done."""
+        plan = plan or Plan([s.text for s in task.steps], task.title)
+        self.executor.execute(plan, task, self.domain)
+        self.turn.plan, self.turn.task, self.turn.done = plan, task, True
+        if category:
+            self.turn.category = category
+        self.note(node, executed=task.id if task else plan.title or "plan")
+
+    def note(self, node: Any, **details: Any) -> None:
+        self.turn.notes.append({"node": node.path, **details})
+
+    def threshold(self, node: Any) -> tuple[float, str]:
+        """The decision threshold of a yes/no node: fixed in YAML, calibrated for the model, or 0.5."""
+        if node.params.get("threshold") is not None:
+            return float(node.params["threshold"]), "fixed"
+        calibrated = (self.session.calibration or {}).get(node.params.get("prompt"))
+        if calibrated is not None:
+            return float(calibrated), "calibrated"
+        return 0.5, "uncalibrated"

@@ -1,0 +1,226 @@
+"""A conversation: history, blackboard, the tick loop, replies and the transcript.
+
+``Session.send(text)`` appends the user's message with its role and ticks the tree from the root until it
+settles: SUCCESS/FAILURE, or RUNNING at an ``await_user`` node (the robot asked and waits). The next
+message ticks from the root again. Nothing recurses and nothing lives in module globals.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import py_trees
+from py_trees.common import Status
+
+from .build import BuiltTree, build
+from .domain import Domain, load_domain
+from .llm.base import Backend, Call, Gateway, LLMError
+from .llm.replay import MissingRecording
+from .load import load_tree
+from .registry import NodeRegistry, default_registry
+from .resources import trees_dir
+from .runtime import LogExecutor, Message, Runtime, Turn
+from .spec import TreeSpec
+
+ERROR_REPLY = {
+    "timeout": "Sorry, I'm thinking too slowly right now. Could you say that again?",
+    "provider": "Sorry, I can't reach my language model right now. Could you try again in a moment?",
+    "unparseable": "Sorry, I got confused. Could you say that again, maybe in other words?",
+    "budget": "Sorry, that took me too long to work out. Could you say it more simply?",
+}
+NO_MATCH_REPLY = "Sorry, I didn't understand that. What would you like me to do?"
+
+
+@dataclass
+class Reply:
+    """What the robot answers to one user message.
+
+    Attributes:
+        text: the robot's words this turn.
+        category: clear, ambiguous, modification, infeasible or fallback (None if the tree set none).
+        plan: the plan executed this turn, as the paper's JSON (None if nothing ran).
+        task: id of the known task executed (None otherwise).
+        done: whether the conversation's task is finished.
+        trace: (node path, status) for every node ticked, in order.
+        notes: what nodes recorded (probabilities, thresholds, prediction sets, plan problems).
+        calls: every LLM call of the turn.
+        error: the LLM failure that ended the turn, if any.
+    """
+
+    text: str
+    category: str | None = None
+    plan: dict | None = None
+    task: str | None = None
+    done: bool = False
+    trace: list[tuple[str, str]] = field(default_factory=list)
+    notes: list[dict[str, Any]] = field(default_factory=list)
+    calls: list[Call] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def llm_calls(self) -> int:
+        return sum(1 for c in self.calls if not c.cached)
+
+    @property
+    def tokens(self) -> int:
+        return sum(c.prompt_tokens + c.completion_tokens for c in self.calls)
+
+    @property
+    def seconds(self) -> float:
+        return sum(c.seconds for c in self.calls)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"text": self.text, "category": self.category, "plan": self.plan, "task": self.task,
+                "done": self.done, "error": self.error, "llm_calls": self.llm_calls, "tokens": self.tokens,
+                "llm_seconds": round(self.seconds, 3), "trace": self.trace, "notes": self.notes}
+
+
+def resolve_tree(tree: str | Path) -> Path:
+    """A tree file: a path, or the name of a shipped tree (``bt_action``, ``baseline``...)."""
+    path = Path(tree)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        return path
+    return trees_dir() / f"{tree}.yaml"
+
+
+class Transcript:
+    """One JSON line per event, flushed at once, so a crash loses nothing already said."""
+
+    def __init__(self, path: Path | None):
+        self.path = path
+        self._file = None
+        if path:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            self._file = path.open("a", encoding="utf-8")
+
+    def write(self, event: str, **data: Any) -> None:
+        if self._file:
+            self._file.write(json.dumps({"event": event, "time": time.time(), **data}, default=str) + "\n")
+            self._file.flush()
+
+    def close(self) -> None:
+        if self._file:
+            self._file.close()
+            self._file = None
+
+
+class Session:
+    """One conversation with the robot.
+
+    Args:
+        tree: a tree file or shipped tree name.
+        domain: a domain name, folder, file, or loaded ``Domain``.
+        llm: a ``Backend`` (e.g. ``LiteLLM("gpt-4o-mini")``, a replay cassette) or a litellm model string.
+        executor: runs executed tasks/plans (default: print and log).
+        transcript: JSONL file to append every event to.
+        budget: most LLM calls per turn.
+        calibration: decision thresholds by prompt name (and ``knowno`` q-hat), for the model in use.
+    """
+
+    def __init__(self, tree: str | Path | TreeSpec = "bt_action", domain: str | Path | Domain = "kitchen",
+                 llm: Backend | str | None = None, *, api_base: str | None = None, executor: Any = None,
+                 transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
+                 calibration: dict[str, float] | None = None, max_ticks: int = 25):
+        self.registry = registry or default_registry()
+        self.tree_spec = tree if isinstance(tree, TreeSpec) else load_tree(resolve_tree(tree), self.registry)
+        self.domain = domain if isinstance(domain, Domain) else load_domain(domain)
+        self.domain_context = self.domain.template_context()
+        if llm is None or isinstance(llm, str):
+            from .llm.provider import DEFAULT_MODEL, LiteLLM
+
+            llm = LiteLLM(llm or DEFAULT_MODEL, api_base=api_base)
+        self.gateway = Gateway(llm, budget=budget)
+        self.executor = executor or LogExecutor()
+        self.calibration = calibration or {}
+        self.max_ticks = max_ticks
+        self.history: list[Message] = []
+        self.transcript = Transcript(Path(transcript) if transcript else None)
+        self.built: BuiltTree = build(self.tree_spec, self.registry)
+        self.runtime = Runtime(self)
+        self.built.tree.setup(runtime=self.runtime)
+        self._snapshot = py_trees.visitors.SnapshotVisitor()
+        self.built.tree.visitors.append(self._snapshot)
+        self._keys = py_trees.blackboard.Client(name="session", namespace=self.built.namespace)
+        for key in self._known_keys():
+            self._keys.register_key(key, access=py_trees.common.Access.WRITE)
+        self._paths = {b.id: path for path, b in self.built.behaviours.items()}
+        self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model)
+        self.greeting = self.domain.persona.greeting
+        self.add_message("robot", self.greeting)
+
+    # -- what nodes use --------------------------------------------------------------------------
+
+    @property
+    def last_user_input(self) -> str:
+        return next((m.content for m in reversed(self.history) if m.role == "user"), "")
+
+    def add_message(self, role: str, content: str) -> None:
+        message = Message(role, content, time.time())
+        self.history.append(message)
+        self.transcript.write("message", role=role, content=content)
+
+    def blackboard_values(self) -> dict[str, Any]:
+        return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._known_keys()}
+
+    def qhat(self, node: Any) -> tuple[float, str]:
+        from .conformal import UNCALIBRATED_QHAT
+
+        value = self.calibration.get("knowno")
+        return (float(value), "calibrated") if value is not None else (UNCALIBRATED_QHAT, "uncalibrated")
+
+    def _known_keys(self) -> list[str]:
+        from .check import written_keys
+
+        return sorted(written_keys(self.tree_spec.all_nodes(), self.registry) | set(self.tree_spec.blackboard))
+
+    # -- the tick loop ---------------------------------------------------------------------------
+
+    def send(self, text: str) -> Reply:
+        """The user says ``text``; tick until the tree settles and return the robot's reply."""
+        self.add_message("user", text)
+        self.runtime.turn = turn = Turn()
+        self.gateway.start_turn()
+        trace: list[tuple[str, str]] = []
+        error = None
+        try:
+            for _ in range(self.max_ticks):
+                self.built.tree.tick()
+                trace += [(self._paths.get(i, "?"), s.name) for i, s in self._snapshot.visited.items()]
+                if turn.waiting or self.built.root.status != Status.RUNNING:
+                    break
+        except LLMError as exc:
+            error = self._abort(exc.kind, exc)
+        except MissingRecording:
+            raise  # a test cassette is out of date: fail loudly, never answer something else
+        except Exception as exc:  # a bug must not end the conversation or lose its history
+            error = self._abort("internal", exc)
+        if not turn.said:
+            self.runtime.say(NO_MATCH_REPLY, turn.category or "fallback")
+        reply = Reply(" ".join(turn.said), turn.category, turn.plan.as_json() if turn.plan else None,
+                      turn.task.id if turn.task else None, turn.done, trace, turn.notes,
+                      list(self.gateway.calls), error)
+        self.transcript.write("turn", reply=reply.as_dict(), calls=[c.as_dict() for c in reply.calls])
+        return reply
+
+    def _abort(self, kind: str, exc: BaseException) -> str:
+        self.built.root.stop(Status.INVALID)
+        self.transcript.write("error", kind=kind, message=str(exc),
+                              traceback=traceback.format_exc() if kind == "internal" else None)
+        template = self.tree_spec.doc.data.get("on_error") if isinstance(self.tree_spec.doc.data, dict) else None
+        self.runtime.say(template or ERROR_REPLY.get(kind, "Sorry, something went wrong on my side. "
+                                                           "Could you say that again?"), "fallback")
+        return f"{kind}: {exc}"
+
+    def close(self) -> None:
+        self.transcript.close()
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
