@@ -44,7 +44,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     registry = default_registry()
     tree = load_tree(args.tree, registry)
     if args.format == "ascii" and args.output is None:
-        print(render.to_ascii(tree, registry, collapse_subtrees=args.collapse_subtrees))
+        print(render.to_ascii(tree, registry, collapse_subtrees=args.collapse_subtrees), end="")
         return 0
     if args.output is None:
         if args.format not in (None, "dot"):
