@@ -49,7 +49,7 @@ def load_tree(path: str | Path, registry: NodeRegistry | None = None) -> TreeSpe
     """Read, validate and check a tree with its prompts. Raises ``ConfigErrors`` with every error."""
     registry = registry or default_registry()
     doc = source.read(path)                                                         # phase 1: read
-    errors = schema.validate(doc, "tree", schema.tree_validator(registry))          # phase 2: validate
+    errors = schema.validate_tree(doc, registry)                                    # phase 2: validate
     prompts, prompt_errors = _read_prompts(doc) if not errors else (None, [])
     errors += prompt_errors
     if errors:

@@ -27,9 +27,10 @@ def environment() -> jinja2.Environment:
                               keep_trailing_newline=False, trim_blocks=True, lstrip_blocks=True)
 
 
-def variables(source: str) -> set[str]:
+@cache
+def variables(source: str) -> frozenset[str]:
     """Top-level variables a template reads (raises ``jinja2.TemplateSyntaxError``)."""
-    return meta.find_undeclared_variables(environment().parse(source))
+    return frozenset(meta.find_undeclared_variables(environment().parse(source)))
 
 
 def render(source: str, context: dict[str, Any]) -> str:

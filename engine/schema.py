@@ -88,13 +88,49 @@ def tree_schema(registry: Any) -> dict[str, Any]:
     return {**TREE_TOP, "$defs": defs}
 
 
-def tree_validator(registry: Any) -> Draft202012Validator:
-    schema = tree_schema(registry)
+GENERIC_NODE = {"type": "object", "required": ["type"],
+                "properties": {"type": {"type": "string"}, "children": {"type": "array", "items": {"$ref": "#/$defs/node"}}}}
+
+
+@cache
+def _tree_shape_validator() -> Draft202012Validator:
+    """The tree's top level with generic nodes; each node's own schema is applied by its type, in code."""
+    schema = {**TREE_TOP, "$defs": {"node": GENERIC_NODE}}
     return Draft202012Validator(schema, registry=_resources({"tree": schema}))
 
 
-def _pointer(error: ValidationError) -> str:
-    pointer = ""
+def _node_validator(manifest: Any) -> Draft202012Validator:
+    if not hasattr(manifest, "_validator_cache"):
+        schema = {**manifest.params_schema(), "$defs": {"name": {"type": "string", "minLength": 1},
+                                                         "children": {"type": "array"}}}
+        object.__setattr__(manifest, "_validator_cache", Draft202012Validator(schema))
+    return manifest._validator_cache
+
+
+def validate_tree(doc: Document, registry: Any) -> list[ConfigError]:
+    """The tree schema, applied with O(1) dispatch on each node's type (the same per-type schemas as the
+    generated file, without evaluating one `if` per registered type at every node)."""
+    errors = validate(doc, "tree", _tree_shape_validator())
+    data = doc.data if isinstance(doc.data, dict) else {}
+    stack = [("/root", data.get("root"))]
+    stack += [(pointer_join("/subtrees", k), v) for k, v in (data.get("subtrees") or {}).items()
+              if isinstance(data.get("subtrees"), dict)]
+    while stack:
+        pointer, node = stack.pop()
+        if not isinstance(node, dict):
+            continue
+        manifest = registry.get(node.get("type")) if isinstance(node.get("type"), str) else None
+        if manifest is not None:
+            for error in _node_validator(manifest).iter_errors(node):
+                errors.extend(_convert(doc, error, pointer))
+        children = node.get("children")
+        if isinstance(children, list):
+            stack += [(pointer_join(pointer_join(pointer, "children"), i), c) for i, c in enumerate(children)]
+    return errors
+
+
+def _pointer(error: ValidationError, base: str = "") -> str:
+    pointer = base
     for part in error.absolute_path:
         pointer = pointer_join(pointer, part)
     return pointer
@@ -110,9 +146,9 @@ def _leaf(error: ValidationError) -> ValidationError:
     return error
 
 
-def _convert(doc: Document, error: ValidationError) -> list[ConfigError]:
+def _convert(doc: Document, error: ValidationError, base: str = "") -> list[ConfigError]:
     error = _leaf(error)
-    pointer = _pointer(error)
+    pointer = _pointer(error, base)
     hint = ""
     if error.validator == "additionalProperties" and isinstance(error.instance, dict):
         allowed = list(error.schema.get("properties", {}))

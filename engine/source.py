@@ -72,6 +72,9 @@ class Document:
         return self.positions.error(pointer, message, hint, key=key, severity=severity)
 
 
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when available: about 10x faster
+
+
 def _mark(node: yaml.Node) -> tuple[int, int]:
     return node.start_mark.line + 1, node.start_mark.column + 1
 
@@ -104,11 +107,14 @@ def _walk(node: yaml.Node, pointer: str, positions: Positions, errors: list[Conf
             _walk(item, pointer_join(pointer, index), positions, errors, seen)
 
 
-def parse(text: str, name: str) -> tuple[Any, Positions]:
-    """Parse YAML text; raise ``ConfigErrors`` for syntax errors or duplicate keys."""
+def parse(text: str, name: str, loader_class: type = _Loader) -> tuple[Any, Positions]:
+    """Parse YAML text; raise ``ConfigErrors`` for syntax errors or duplicate keys.
+
+    libyaml parses; a syntax error is re-read with PyYAML's own parser, whose messages say more.
+    """
     positions = Positions(name)
     errors: list[ConfigError] = []
-    loader = yaml.SafeLoader(text)
+    loader = loader_class(text)
     try:
         node = loader.get_single_node()
         if node is None:
@@ -116,6 +122,9 @@ def parse(text: str, name: str) -> tuple[Any, Positions]:
         _walk(node, "", positions, errors, set())
         data = loader.construct_document(node)
     except yaml.MarkedYAMLError as exc:
+        if loader_class is not yaml.SafeLoader:
+            loader.dispose()
+            return parse(text, name, yaml.SafeLoader)
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (0, 0)
         problem = exc.problem or exc.context or "invalid YAML"
