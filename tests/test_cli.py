@@ -77,3 +77,10 @@ def test_every_shipped_yaml_starts_with_a_schema_modeline():
         assert first.startswith("# yaml-language-server: $schema="), path
         schema = (path.parent / first.split("$schema=", 1)[1]).resolve()
         assert schema.is_file(), f"{path}: modeline points at {schema}"
+
+
+def test_importing_the_embedded_provider_pins_litellms_cost_map_first():
+    code = ("import os; os.environ.pop('LITELLM_LOCAL_MODEL_COST_MAP', None); import engine.llm.base; "
+            "assert os.environ['LITELLM_LOCAL_MODEL_COST_MAP'] == 'True'")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr

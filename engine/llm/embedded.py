@@ -94,6 +94,8 @@ class EmbeddedLlama(litellm.CustomLLM):
 
             kwargs["grammar"] = LlamaGrammar.from_json_schema(json.dumps(schema), verbose=False)
         with _lock:
+            if os.environ.get("BT_ACTION_NO_PREFIX_REUSE"):  # for measuring what prefix reuse saves
+                llm.reset()
             out = llm.create_chat_completion(**kwargs)
         choice = out["choices"][0]
         logprobs = None

@@ -1,0 +1,22 @@
+"""Every YAML example in docs/ and the README is a valid bt-action file."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from engine.load import check_file
+
+DOCS = [Path("README.md"), *sorted(Path("docs").glob("*.md"))]
+BLOCKS = [(doc, i, block) for doc in DOCS for i, block in
+          enumerate(re.findall(r"```yaml\n(.*?)```", doc.read_text(encoding="utf-8"), re.DOTALL))]
+
+
+@pytest.mark.parametrize("doc, index, block", BLOCKS, ids=[f"{d.name}-{i}" for d, i, _ in BLOCKS])
+def test_yaml_example_is_valid(doc, index, block, tmp_path):
+    (tmp_path / "prompts").symlink_to(Path("trees/prompts").resolve())  # examples may use the shipped prompts
+    path = tmp_path / "example.yaml"
+    path.write_text(block, encoding="utf-8")
+    errors = check_file(path)
+    unused = [e for e in errors if "unused prompt" in e.message]  # README shows only part of the tree
+    assert [str(e) for e in errors if e not in unused] == []
