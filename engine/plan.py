@@ -100,9 +100,10 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
 
 
 def plan_schema(domain: Domain, max_steps: int | None = None) -> dict[str, Any]:
-    """JSON Schema for a generated plan; its action pattern admits only the domain's action names, so a
-    grammar-constrained model cannot invent an action."""
+    """JSON Schema for a generated plan; its pattern admits only the domain's action and item names (and
+    small whole numbers), so a grammar-constrained model cannot invent an action or an item."""
     names = "|".join(re.escape(a) for a in sorted(domain.actions))
+    arg = "(" + "|".join([*(re.escape(i) for i in sorted(domain.items)), "[0-9]{1,3}"]) + ")"
     return {
         "type": "object",
         "required": ["sequence"],
@@ -114,7 +115,7 @@ def plan_schema(domain: Domain, max_steps: int | None = None) -> dict[str, Any]:
                 "items": {"type": "object", "required": ["step", "action"], "additionalProperties": False,
                           "properties": {"step": {"type": "string", "pattern": "^[0-9]{1,2}$"},
                                          "action": {"type": "string",
-                                                    "pattern": rf"^({names})\([a-z0-9_, ]*\)$"}}}},
+                                                    "pattern": rf"^({names})\(({arg}(, ?{arg})*)?\)$"}}}},
         },
     }
 

@@ -201,6 +201,24 @@ def test_generated_plan_cannot_name_an_unknown_action():
     assert failed and all("does not match" in c.error for c in failed)
 
 
+def test_generated_plan_cannot_name_an_unknown_item():
+    from engine.domain import load_domain
+    from engine.llm.base import LLMError, Raw, parse_json
+    from engine.plan import plan_schema
+
+    schema = plan_schema(load_domain("kitchen"))
+    with pytest.raises(LLMError, match="does not match"):
+        parse_json(Raw(json.dumps({"sequence": [{"step": "1", "action": "place_on_plate(goat_cheese, 1)"}]})), schema)
+    assert parse_json(Raw(VALID_PLAN), schema)["sequence"][0]["action"] == "cook_pancakes(3)"
+
+
+def test_public_api_drives_a_conversation():
+    import engine
+
+    s = engine.Session("bt_action", "kitchen", ScriptedLLM(CLEAR), executor=Recorder())
+    assert isinstance(s.send("I want the bacon and egg sandwich"), engine.Reply)
+
+
 def test_invalid_json_plan_takes_the_failure_branch():
     s, _ = session(_modification(**{"*generate_plan": "{not json"}))
     reply = s.send("pancakes with syrup but no berries")
