@@ -1,6 +1,8 @@
 """The only module that knows the phase order: read -> validate -> check -> build.
 
-Each phase collects every error it finds; the next phase runs only when the previous one found none.
+Each phase collects every error it finds; for trees the next phase runs only when the previous one found
+none. Domains (``engine.domain.check_file``) also run their semantic checks on the parts that passed the
+schema, so one pass shows every error.
 """
 
 from __future__ import annotations
