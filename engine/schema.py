@@ -99,12 +99,17 @@ def _tree_shape_validator() -> Draft202012Validator:
     return Draft202012Validator(schema, registry=_resources({"tree": schema}))
 
 
+_NODE_VALIDATORS: dict[int, tuple[Any, Draft202012Validator]] = {}
+
+
 def _node_validator(manifest: Any) -> Draft202012Validator:
-    if not hasattr(manifest, "_validator_cache"):
+    """The validator of one node type's schema, built once per manifest."""
+    cached = _NODE_VALIDATORS.get(id(manifest))
+    if cached is None or cached[0] is not manifest:  # the manifest is kept, so its id is not reused
         schema = {**manifest.params_schema(), "$defs": {"name": {"type": "string", "minLength": 1},
                                                          "children": {"type": "array"}}}
-        object.__setattr__(manifest, "_validator_cache", Draft202012Validator(schema))
-    return manifest._validator_cache
+        cached = _NODE_VALIDATORS[id(manifest)] = (manifest, Draft202012Validator(schema))
+    return cached[1]
 
 
 def validate_tree(doc: Document, registry: Any) -> list[ConfigError]:

@@ -146,7 +146,8 @@ class Session:
         self._snapshot = py_trees.visitors.SnapshotVisitor()
         self.built.tree.visitors.append(self._snapshot)
         self._keys = py_trees.blackboard.Client(name="session", namespace=self.built.namespace)
-        for key in self._known_keys():
+        self._key_names = self._known_keys()
+        for key in self._key_names:
             self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self._paths = {b.id: path for path, b in self.built.behaviours.items()}
         self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model)
@@ -165,7 +166,7 @@ class Session:
         self.transcript.write("message", role=role, content=content)
 
     def blackboard_values(self) -> dict[str, Any]:
-        return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._known_keys()}
+        return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._key_names}
 
     def qhat(self, node: Any) -> tuple[float, str]:
         from .conformal import UNCALIBRATED_QHAT
