@@ -489,15 +489,21 @@ def _check_items(doc: Document, raw_items: dict, items: dict[str, Item], kinds: 
         if item.kind is not None and item.kind not in kinds:
             errors.append(doc.error(f"{base}/kind", f"unknown item kind {item.kind!r}",
                                     did_you_mean(item.kind, kinds)))
-        synonyms = _mapping(raw_items.get(name)).get("synonyms")
-        for index, word in enumerate(synonyms if isinstance(synonyms, list) else []):
-            if not isinstance(word, str):
-                continue
-            owner = owners.setdefault(_norm(word), name)
-            if owner != name:
-                errors.append(doc.error(f"{base}/synonyms/{index}",
-                                        f"synonym {word!r} already names item {owner!r}",
-                                        "a word may name only one item"))
+        errors += _claim_words(doc, f"{base}/synonyms", _mapping(raw_items.get(name)).get("synonyms"), name, owners,
+                               "synonym {word!r} already names item {owner!r}", "a word may name only one item")
+    return errors
+
+
+def _claim_words(doc: Document, pointer: str, words: Any, claimant: str, owners: dict[str, str],
+                 message: str, hint: str) -> list[ConfigError]:
+    """Claim each word for ``claimant``; a word another owner already has is an error at its position."""
+    errors = []
+    for index, word in enumerate(words if isinstance(words, list) else []):
+        if not isinstance(word, str):
+            continue
+        owner = owners.setdefault(_norm(word), claimant)
+        if owner != claimant:
+            errors.append(doc.error(f"{pointer}/{index}", message.format(word=word, owner=owner), hint))
     return errors
 
 
@@ -631,15 +637,8 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
         if not isinstance(raw, dict):
             continue
         base = pointer_join("/tasks", task_id)
-        aliases = raw.get("aliases")
-        for index, alias in enumerate(aliases if isinstance(aliases, list) else []):
-            if not isinstance(alias, str):
-                continue
-            owner = owners.setdefault(_norm(alias), task_id)
-            if owner != task_id:
-                errors.append(doc.error(f"{base}/aliases/{index}",
-                                        f"alias {alias!r} is already used by task {owner!r}",
-                                        "an alias may name only one task"))
+        errors += _claim_words(doc, f"{base}/aliases", raw.get("aliases"), task_id, owners,
+                               "alias {word!r} is already used by task {owner!r}", "an alias may name only one task")
         steps = raw.get("steps")
         if not isinstance(steps, list):
             continue
