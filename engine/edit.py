@@ -1,0 +1,80 @@
+"""The intended edit of a known task: what catalogue grounding extracts, the LLM may propose, and the
+planner applies. One shape for all three, so each can be tested against the others."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+ALL = "*"  # the key of ``scale`` that scales the whole task ("double it", "half portion")
+
+
+@dataclass(frozen=True)
+class Edit:
+    """Change a known task.
+
+    Attributes:
+        base_task: id of the known task to start from.
+        remove: items to leave out ("without berries", "no bacon", "plain").
+        add: items to add, one unit each unless ``set`` says how many ("add cheese", "with an egg").
+        swap: (old, new) pairs ("swap the bacon for sausage", "beans instead of bacon").
+        scale: item -> factor (2 = double/extra, 0.5 = half); ``"*"`` scales every quantity of the task.
+        set: item -> exact quantity ("three eggs").
+    """
+
+    base_task: str
+    remove: tuple[str, ...] = ()
+    add: tuple[str, ...] = ()
+    swap: tuple[tuple[str, str], ...] = ()
+    scale: dict[str, float] = field(default_factory=dict, hash=False)
+    set: dict[str, int] = field(default_factory=dict, hash=False)
+
+    @property
+    def is_empty(self) -> bool:
+        return not (self.remove or self.add or self.swap or self.scale or self.set)
+
+    def items(self) -> set[str]:
+        """Every item the edit names (``*`` excluded)."""
+        named = {*self.remove, *self.add, *self.scale, *self.set}
+        for old, new in self.swap:
+            named |= {old, new}
+        return named - {ALL}
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON shape (``edit_schema``): empty fields left out."""
+        out: dict[str, Any] = {"base_task": self.base_task}
+        if self.remove:
+            out["remove"] = list(self.remove)
+        if self.add:
+            out["add"] = list(self.add)
+        if self.swap:
+            out["swap"] = [{"old": old, "new": new} for old, new in self.swap]
+        if self.scale:
+            out["scale"] = dict(self.scale)
+        if self.set:
+            out["set"] = dict(self.set)
+        return out
+
+    @classmethod
+    def from_dict(cls, value: dict[str, Any]) -> Edit:
+        """From the JSON shape (already validated against ``edit_schema``)."""
+        return cls(str(value["base_task"]), tuple(value.get("remove", ())), tuple(value.get("add", ())),
+                   tuple((s["old"], s["new"]) for s in value.get("swap", ())),
+                   {k: float(v) for k, v in value.get("scale", {}).items()},
+                   {k: int(v) for k, v in value.get("set", {}).items()})
+
+    def describe(self) -> str:
+        """In words, for explanations and traces: ``bacon and egg sandwich without bacon, with 2 egg``."""
+        parts = []
+        if self.remove:
+            parts.append("without " + ", ".join(self.remove))
+        for old, new in self.swap:
+            parts.append(f"with {new} instead of {old}")
+        if self.add:
+            parts.append("with added " + ", ".join(self.add))
+        for item, factor in self.scale.items():
+            what = "everything" if item == ALL else item
+            parts.append(f"{'double' if factor == 2 else f'x{factor:g}'} {what}")
+        for item, count in self.set.items():
+            parts.append(f"{count} {item}")
+        return self.base_task.replace("_", " ") + (" " + ", ".join(parts) if parts else "")
