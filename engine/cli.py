@@ -224,21 +224,47 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _conversation_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--tree", default="bt_action", help="tree file or shipped tree name (default: bt_action)")
-    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    from .calibrate import calibrate
+    from .calibration import calibration_path
+    from .domain import load_domain
+    from .session import resolve_tree
+
+    domain = load_domain(args.domain)
+    backend = _backend(args)
+
+    def progress(done: int, total: int) -> None:
+        if sys.stderr.isatty() or done == total or done % 25 == 0:
+            print(f"\rscoring {done}/{total}", end="\n" if done == total else "", file=sys.stderr, flush=True)
+
+    result = calibrate(resolve_tree(args.tree), domain, backend, epsilon=args.epsilon, holdout=args.holdout,
+                       seed=args.seed, max_false_yes=args.max_false_yes, data=args.data, progress=progress)
+    print(result.text())
+    out = Path(args.output) if args.output else calibration_path(domain.path, result.calibration.model)
+    result.calibration.save(out)
+    print(f"wrote {out}")
+    return 0
+
+
+def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default="embedded/smollm2",
                    help="litellm model string: embedded/smollm2 (default, offline), embedded/PATH.gguf, "
                         "gpt-4o-mini, ollama/llama3.2, openai/NAME with --api-base ...")
     p.add_argument("--api-base", help="base URL of an OpenAI-compatible server")
     p.add_argument("--timeout", type=float, default=60.0, help="seconds per LLM call (default 60)")
+    cassette = p.add_mutually_exclusive_group()
+    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette file")
+    cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
+
+
+def _conversation_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--tree", default="bt_action", help="tree file or shipped tree name (default: bt_action)")
+    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    _model_args(p)
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
     p.add_argument("--trace", action="store_true", help="show each decision, its probability and the LLM cost")
     p.add_argument("--transcript", help="JSONL transcript file (default: transcripts/DATE-TREE.jsonl)")
     p.add_argument("--no-transcript", action="store_true", help="write no transcript")
-    cassette = p.add_mutually_exclusive_group()
-    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette file")
-    cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -293,6 +319,24 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", help="write the replies (with traces) as JSON")
     _conversation_args(p)
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("calibrate", help="fit every yes/no threshold and KNOWNO's q-hat for a model",
+                       description="Score the domain's labelled examples (domains/D/calibration.yaml) with a model, "
+                                   "fit each yes/no node's threshold (max balanced accuracy, or a false-yes "
+                                   "target) and KNOWNO's conformal q-hat on one part, report coverage, set size, "
+                                   "help rate, accuracy and AUC with a bootstrap interval on the held-out part, "
+                                   "and write domains/D/calibrated/MODEL.yaml, which sessions of that model load.")
+    p.add_argument("--tree", default="bt_action", help="tree whose prompts to calibrate (default: bt_action)")
+    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    _model_args(p)
+    p.add_argument("--epsilon", type=float, default=0.15, help="KNOWNO miscoverage level (default 0.15)")
+    p.add_argument("--holdout", type=float, default=0.4, help="share of examples held out for the report")
+    p.add_argument("--seed", type=int, default=0, help="seed of the calibration/held-out split")
+    p.add_argument("--max-false-yes", type=float,
+                   help="fit each threshold for at most this false-yes rate instead of balanced accuracy")
+    p.add_argument("--data", help="labelled examples file (default: the domain's calibration.yaml)")
+    p.add_argument("-o", "--output", help="calibration file to write (default: domains/D/calibrated/MODEL.yaml)")
+    p.set_defaults(func=cmd_calibrate)
     return top
 
 

@@ -19,7 +19,18 @@ def quantile(scores: Sequence[float], epsilon: float) -> float:
     return sorted(scores)[rank - 1]
 
 
-def prediction_set(probs: dict[str, float], qhat: float) -> list[str]:
+def prediction_set(probs: dict, qhat: float) -> list:
     """Options whose probability is at least 1 - q-hat (never empty: the top option is always kept)."""
-    keep = [option for option, p in probs.items() if p >= 1 - qhat]
+    keep = [option for option, p in probs.items() if p >= 1 - qhat - 1e-12]  # tolerate float rounding
     return keep or [max(probs, key=probs.get)]
+
+
+def nonconformity(probs: dict[str, float], true_option: str) -> float:
+    """1 - the probability the model gave the true option."""
+    return 1.0 - probs.get(true_option, 0.0)
+
+
+def average(runs: list[dict[str, float]]) -> dict[str, float]:
+    """Per-option mean of several probability maps (e.g. one per option order)."""
+    options = runs[0].keys()
+    return {option: sum(run[option] for run in runs) / len(runs) for option in options}

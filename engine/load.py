@@ -17,14 +17,15 @@ from .prompts import PromptSet, prompt_set
 from .registry import NodeRegistry, default_registry
 from .spec import TreeSpec, tree_spec
 
-KINDS = ("tree", "domain", "cases", "prompts")
+# Top-level key -> file kind, most distinctive first (cases and calibration files also name their `domain`).
+KINDS = {"tree": "tree", "cases": "cases", "examples": "calibration", "prompts": "prompts", "domain": "domain"}
 
 
 def detect_kind(doc: source.Document) -> str | None:
     """Which kind of file a document is, from its top-level key."""
     if isinstance(doc.data, dict):
-        for kind in KINDS:
-            if kind in doc.data:
+        for key, kind in KINDS.items():
+            if key in doc.data:
                 return kind
     return None
 
@@ -79,8 +80,8 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
         return list(exc)
     kind = detect_kind(doc)
     if kind is None:
-        return [doc.error("", "not a bt-action file: expected a top-level 'tree', 'domain', 'cases' or "
-                              "'prompts' key", "start the file with one of them")]
+        return [doc.error("", "not a bt-action file: expected a top-level 'tree', 'domain', 'cases', "
+                              "'examples' (calibration data) or 'prompts' key", "start the file with one of them")]
     try:
         if kind == "tree":
             load_tree(path, registry)

@@ -106,11 +106,25 @@ class Runtime:
     def note(self, node: Any, **details: Any) -> None:
         self.turn.notes.append({"node": node.path, **details})
 
-    def threshold(self, node: Any) -> tuple[float, str]:
-        """The decision threshold of a yes/no node: fixed in YAML, calibrated for the model, or 0.5."""
+    def threshold(self, node: Any) -> tuple[float, str, bool]:
+        """A yes/no node's threshold, where it came from, and whether the model is informative on it.
+
+        A fixed ``threshold`` in the YAML wins; else the calibration fitted for this model; else 0.5.
+        """
         if node.params.get("threshold") is not None:
-            return float(node.params["threshold"]), "fixed"
-        calibrated = (self.session.calibration or {}).get(node.params.get("prompt"))
-        if calibrated is not None:
-            return float(calibrated), "calibrated"
-        return 0.5, "uncalibrated"
+            return float(node.params["threshold"]), "fixed", True
+        fit, status = self.session.calibration.node(node.params["prompt"])
+        if fit is None:
+            return 0.5, status, True
+        return fit.threshold, status, fit.informative
+
+    def qhat(self, node: Any) -> tuple[float, str, int]:
+        """KNOWNO's q-hat (fixed, calibrated, or the uncalibrated default) and the option orders to average."""
+        from .conformal import UNCALIBRATED_QHAT
+
+        if node.params.get("qhat") is not None:
+            return float(node.params["qhat"]), "fixed", node.params.get("permutations", 1)
+        fit, status = self.session.calibration.qhat(node.params["prompt"])
+        if fit is None:
+            return UNCALIBRATED_QHAT, status, node.params.get("permutations", 1)
+        return fit.qhat, status, node.params.get("permutations", fit.permutations)

@@ -15,7 +15,7 @@ from .errors import ConfigError, did_you_mean
 from .resources import schemas_dir
 from .source import Document, pointer_join
 
-SCHEMA_NAMES = ("tree", "prompts", "domain", "cases")
+SCHEMA_NAMES = ("tree", "prompts", "domain", "cases", "calibration")
 TREE_ID = "https://bt-action.dev/schemas/tree.schema.json"
 TREE_TOP: dict[str, Any] = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",

@@ -18,6 +18,7 @@ import py_trees
 from py_trees.common import Status
 
 from .build import BuiltTree, build
+from .calibration import Calibration, attach
 from .domain import Domain, load_domain
 from .llm.base import Backend, Call, Gateway, LLMError
 from .llm.replay import MissingRecording
@@ -119,13 +120,14 @@ class Session:
         executor: runs executed tasks/plans (default: print and log).
         transcript: JSONL file to append every event to.
         budget: most LLM calls per turn.
-        calibration: decision thresholds by prompt name (and ``knowno`` q-hat), for the model in use.
+        calibration: a ``Calibration`` or its file; by default the domain's file for the model in use
+            (``domains/<d>/calibrated/<model>.yaml``). What is missing or stale is in ``warnings``.
     """
 
     def __init__(self, tree: str | Path | TreeSpec = "bt_action", domain: str | Path | Domain = "kitchen",
                  llm: Backend | str | None = None, *, api_base: str | None = None, executor: Any = None,
                  transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
-                 calibration: dict[str, float] | None = None, max_ticks: int = 25):
+                 calibration: Calibration | str | Path | None = None, max_ticks: int = 25):
         self.registry = registry or default_registry()
         self.tree_spec = tree if isinstance(tree, TreeSpec) else load_tree(resolve_tree(tree), self.registry)
         self.domain = domain if isinstance(domain, Domain) else load_domain(domain)
@@ -136,7 +138,8 @@ class Session:
             llm = LiteLLM(llm or DEFAULT_MODEL, api_base=api_base)
         self.gateway = Gateway(llm, budget=budget)
         self.executor = executor or LogExecutor()
-        self.calibration = calibration or {}
+        self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
+        self.warnings = list(self.calibration.warnings)
         self.max_ticks = max_ticks
         self.history: list[Message] = []
         self.transcript = Transcript(Path(transcript) if transcript else None)
@@ -150,7 +153,8 @@ class Session:
         for key in self._key_names:
             self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self._paths = {b.id: path for path, b in self.built.behaviours.items()}
-        self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model)
+        self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model,
+                              warnings=self.warnings)
         self.greeting = self.domain.persona.greeting
         self.add_message("robot", self.greeting)
 
@@ -168,11 +172,9 @@ class Session:
     def blackboard_values(self) -> dict[str, Any]:
         return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._key_names}
 
-    def qhat(self, node: Any) -> tuple[float, str]:
-        from .conformal import UNCALIBRATED_QHAT
-
-        value = self.calibration.get("knowno")
-        return (float(value), "calibrated") if value is not None else (UNCALIBRATED_QHAT, "uncalibrated")
+    def set_value(self, key: str, value: Any) -> None:
+        """Set a blackboard key of this session (calibration and tests set up a situation this way)."""
+        self._keys.set(key, value)
 
     def _known_keys(self) -> list[str]:
         from .check import written_keys

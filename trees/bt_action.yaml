@@ -63,15 +63,18 @@ root:
     - type: sequence
       name: new plan
       children:
-        - {type: llm_check, name: is capable, prompt: capability, output: capable}
-        - {type: llm_check, name: is physical request, prompt: physical_request}
+        - {type: llm_check, name: is capable, prompt: capability, output: capable,
+           yes_means: [clear, modification], no_means: [infeasible, fallback]}
+        - {type: llm_check, name: is physical request, prompt: physical_request,
+           yes_means: [clear, modification, infeasible], no_means: [fallback]}
         - type: selector
           name: new or known
           children:
             - type: sequence
               name: needs new plan
               children:
-                - {type: llm_check, name: really needs new plan, prompt: needs_new_plan, yes_means: modification}
+                - {type: llm_check, name: really needs new plan, prompt: needs_new_plan,
+                   yes_means: modification, no_means: clear}
                 - {type: subtree, name: make new plan, ref: modification}
             - type: sequence
               name: known after all
@@ -115,7 +118,7 @@ subtrees:
               - type: sequence
                 name: as is
                 children:
-                  - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear}
+                  - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear, no_means: modification}
                   - {type: execute, name: execute known task, task: task, category: clear}
               - {type: subtree, name: known but modified, ref: modification}
       - type: sequence
@@ -141,7 +144,8 @@ subtrees:
           - type: inverter
             name: not feasible
             children:
-              - {type: llm_check, name: is feasible, prompt: feasibility, reason: decline_reason, yes_means: feasible}
+              - {type: llm_check, name: is feasible, prompt: feasibility, reason: decline_reason,
+                 yes_means: [clear, modification], no_means: infeasible}
           - type: say
             name: decline request
             category: infeasible

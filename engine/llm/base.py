@@ -22,7 +22,8 @@ NO = ("no",)
 
 
 class LLMError(EngineError):
-    """An LLM call that gave no usable answer. ``kind``: provider, timeout, unparseable, budget, missing."""
+    """An LLM call that gave no usable answer. ``kind``: provider, timeout, unparseable, budget,
+    no_logprobs."""
 
     def __init__(self, kind: str, message: str):
         self.kind = kind
@@ -140,11 +141,14 @@ class Gateway:
         backend: the model.
         budget: most calls in one turn (cache hits are free).
         retries: extra attempts after an unparseable answer.
+        require_logprobs: refuse scored answers without log-probabilities (calibration needs them) instead
+            of falling back to 1/0 from the parsed word.
     """
 
     backend: Backend
     budget: int = 12
     retries: int = 1
+    require_logprobs: bool = False
     calls: list[Call] = field(default_factory=list)
     _cache: dict[str, tuple[Raw, Any]] = field(default_factory=dict)
     _turn_calls: int = 0
@@ -168,6 +172,10 @@ class Gateway:
             started = time.perf_counter()
             try:
                 raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
+                if logprobs and self.require_logprobs and not raw.top_logprobs:
+                    raise LLMError("no_logprobs", f"{self.backend.model} returned no log-probabilities; "
+                                                  f"calibration needs a model that reports them (llama.cpp, "
+                                                  f"OpenAI, vLLM...)")
                 value = parse(raw)
             except LLMError as exc:
                 self.calls.append(Call(node, kind, key, time.perf_counter() - started, error=str(exc)))

@@ -9,7 +9,7 @@ from py_trees.common import Status
 from ..plan import check_plan, parse_plan
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
-from .llm import CATEGORIES, LLMCheck
+from .llm import CATEGORIES, CHECK_PARAMS, LLMCheck
 
 CATEGORY = {"enum": CATEGORIES, "description": "The category this reply settles the turn as."}
 
@@ -35,11 +35,8 @@ class AwaitUser(EngineBehaviour):
 
 @leaf("confirm", "condition",
       "Judge with the LLM (yes/no) whether the user's latest message agrees to what the robot proposed.",
-      params={"prompt": PROMPT,
-              "threshold": {"type": "number", "minimum": 0, "maximum": 1,
-                            "description": "Fixed P(yes) threshold; overrides calibration (default 0.5)."}},
-      required=("prompt",), prompt_params=("prompt",),
-      ports=(Port("output", "out", "Where to store P(agree)."),), llm=True)
+      params=CHECK_PARAMS, required=("prompt",), prompt_params=("prompt",),
+      ports=(Port("output", "out", "Where to store the decision (true/false)."),), llm=True)
 class Confirm(LLMCheck):
     """A yes/no check about the user's answer to a proposal (same scoring as ``llm_check``)."""
 

@@ -12,28 +12,55 @@ from .base import PROMPT, EngineBehaviour, leaf
 CATEGORIES = ["clear", "ambiguous", "modification", "infeasible", "fallback"]
 
 
+CATEGORY_LIST = {"anyOf": [{"enum": CATEGORIES}, {"type": "array", "items": {"enum": CATEGORIES}, "minItems": 1}]}
+CHECK_PARAMS = {
+    "prompt": PROMPT,
+    "yes_means": {**CATEGORY_LIST,
+                  "description": "The request categories for which the right answer is yes; labels calibration "
+                                 "examples and cases, and drives the oracle."},
+    "no_means": {**CATEGORY_LIST,
+                 "description": "The categories for which the right answer is no (default: every other "
+                                "category); examples of other categories are not used for this node."},
+    "threshold": {"type": "number", "minimum": 0, "maximum": 1,
+                  "description": "Fixed P(yes) threshold; overrides calibration (default 0.5 when uncalibrated)."},
+    "when_uninformative": {
+        "enum": ["decide", "fail", "succeed"], "default": "decide",
+        "description": "What to do when calibration found no signal for the model in use (AUC interval "
+                       "includes 0.5): decide anyway (the trace says it is a coin flip), or fail / succeed "
+                       "without asking the LLM, so the tree moves on to a deterministic guard or asks the user."},
+}
+
+
+def categories(value) -> list[str]:
+    """``yes_means``/``no_means`` as a list."""
+    return [value] if isinstance(value, str) else list(value or [])
+
+
 @leaf("llm_check", "condition",
       "Ask the LLM a yes/no question; succeed when P(yes) reaches the node's (calibrated) threshold.",
-      params={"prompt": PROMPT,
-              "yes_means": {"type": "string",
-                            "description": "What a 'yes' stands for (e.g. a category such as 'ambiguous'); "
-                                           "used to derive calibration labels and by the oracle."},
-              "threshold": {"type": "number", "minimum": 0, "maximum": 1,
-                            "description": "Fixed P(yes) threshold; overrides calibration (default 0.5)."}},
-      required=("prompt",), prompt_params=("prompt",),
+      params=CHECK_PARAMS, required=("prompt",), prompt_params=("prompt",),
       ports=(Port("output", "out", "Where to store the decision (true/false)."),
              Port("reason", "out", "Also generate a one-sentence reason after the answer, in the same call, "
                                    "and store it here.")), llm=True)
 class LLMCheck(EngineBehaviour):
     def run(self) -> Status:
+        threshold, source, informative = self.runtime.threshold(self)
+        policy = self.params.get("when_uninformative", "decide")
+        if not informative and policy != "decide":
+            decision = policy == "succeed"
+            self.write("output", decision)
+            self.runtime.note(self, skipped="uninformative for this model", decision=decision)
+            self.feedback_message = f"uninformative: {policy} without asking"
+            return Status.SUCCESS if decision else Status.FAILURE
         messages = self.runtime.messages(self, self.params["prompt"])
         p_yes, reason = self.runtime.llm.yes_no(self.path, messages, reason="reason" in self.params)
-        threshold, source = self.runtime.threshold(self)
         decision = p_yes >= threshold
         self.write("output", decision)
         if "reason" in self.params:
             self.write("reason", reason)
-        self.runtime.note(self, p_yes=round(p_yes, 4), threshold=threshold, threshold_source=source,
+        if not informative:
+            source += ", uninformative: a coin flip for this model"
+        self.runtime.note(self, p_yes=round(p_yes, 4), threshold=round(threshold, 4), threshold_source=source,
                           decision=decision)
         self.feedback_message = f"P(yes)={p_yes:.3f} {'>=' if decision else '<'} {threshold:.3f} ({source})"
         return Status.SUCCESS if decision else Status.FAILURE

@@ -3,31 +3,76 @@
 from __future__ import annotations
 
 import random
+import re
 import zlib
 
 from py_trees.common import Status
 
-from ..conformal import UNCALIBRATED_QHAT, prediction_set
+from ..conformal import average, prediction_set
 from ..plan import check_plan, parse_plan
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
 from .dialogue import CATEGORY
 
 NONE_OF_THESE = "none of these"
+_WORD = re.compile(r"[a-z0-9]+")
 
 
 def task_dict(task) -> dict:
     return {"id": task.id, "title": task.title, "description": task.description}
 
 
+def _words(text: str) -> set[str]:
+    return {w.rstrip("s") for w in _WORD.findall(text.lower()) if len(w) > 2}
+
+
+def preselect(tasks: list, text: str, top_k: int | None) -> list:
+    """All tasks, or the ``top_k`` sharing most words with the request (title and aliases count double,
+    description words once; ties keep the domain's order)."""
+    if not top_k or len(tasks) <= top_k:
+        return tasks
+    said = _words(text)
+
+    def overlap(task) -> int:
+        names = _words(" ".join([task.title, *task.aliases]))
+        return 2 * len(said & names) + len(said & _words(task.description))
+
+    return sorted(tasks, key=overlap, reverse=True)[:top_k]
+
+
+def option_orders(tasks: list, seed_text: str, permutations: int) -> list[list]:
+    """Deterministic option orders (seeded by the request), so a replayed call sees the same prompt."""
+    rng = random.Random(zlib.crc32(seed_text.encode()))
+    return [rng.sample(tasks, len(tasks)) for _ in range(max(1, permutations))]
+
+
+def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[dict[str | None, float]]:
+    """P(option) for each task id and ``None`` (none of these), one map per option order."""
+    runtime = node.runtime
+    runs = []
+    for order in option_orders(tasks, runtime.session.last_user_input, permutations):
+        options = [task_dict(t) for t in order] + [{"id": None, "title": NONE_OF_THESE, "description": ""}]
+        letters = [chr(ord("A") + i) for i in range(len(options))]
+        listed = [{"letter": letter, **option} for letter, option in zip(letters, options)]
+        probs = runtime.llm.choice(node.path, runtime.messages(node, node.params["prompt"], {"options": listed}),
+                                   letters)
+        runs.append({option["id"]: probs[letter] for letter, option in zip(letters, options)})
+    return runs
+
+
 @leaf("knowno", "action",
-      "KNOWNO: score every known task (plus 'none of these') by option letter and keep the conformal "
-      "prediction set; succeed with one task, fail otherwise (candidates are left for the follow-up).",
+      "KNOWNO: score the known tasks (plus 'none of these') by option letter and keep the conformal "
+      "prediction set (options with p >= 1 - q-hat); succeed with one task, fail otherwise (the tasks in "
+      "the set are left as candidates for the follow-up question).",
       params={"prompt": PROMPT,
-              "epsilon": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1,
-                          "description": "Miscoverage level used when no calibration is loaded."},
-              "top_k": {"type": "integer", "minimum": 2, "maximum": 26,
-                        "description": "Offer at most this many tasks (pre-selected by word overlap)."}},
+              "qhat": {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
+                       "description": "Fixed q-hat; overrides calibration (uncalibrated default 0.8)."},
+              "permutations": {"type": "integer", "minimum": 1, "maximum": 5,
+                               "description": "Average the option probabilities over this many option orders "
+                                              "(one LLM call each; default: as calibrated, else 1)."},
+              "top_k": {"type": "integer", "minimum": 2, "maximum": 25,
+                        "description": "Offer at most this many tasks, pre-selected by word overlap with "
+                                       "the request (default: all known tasks)."}},
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
       ports=(Port("task", "out", "The single task chosen.", "task"),
              Port("candidates", "out", "Tasks in the prediction set when it is not a singleton.", "candidates")),
@@ -35,24 +80,17 @@ def task_dict(task) -> dict:
 class KnowNo(EngineBehaviour):
     def run(self) -> Status:
         runtime = self.runtime
-        tasks = list(runtime.domain.tasks.values())
-        order = random.Random(zlib.crc32(runtime.session.last_user_input.encode())).sample(tasks, len(tasks))
-        top_k = self.params.get("top_k")
-        if top_k and len(order) > top_k:
-            order = order[:top_k]
-        options = [task_dict(t) for t in order] + [{"id": None, "title": NONE_OF_THESE, "description": ""}]
-        letters = [chr(ord("A") + i) for i in range(len(options))]
-        listed = [{"letter": letter, **option} for letter, option in zip(letters, options)]
-        probs = runtime.llm.choice(self.path, runtime.messages(self, self.params["prompt"], {"options": listed}),
-                                   letters)
-        qhat, source = runtime.session.qhat(self)
+        domain = runtime.domain
+        tasks = preselect(list(domain.tasks.values()), runtime.session.last_user_input, self.params.get("top_k"))
+        qhat, source, permutations = runtime.qhat(self)
+        probs = average(option_runs(self, tasks, permutations))
         chosen = prediction_set(probs, qhat)
-        by_letter = dict(zip(letters, options))
-        in_set = [by_letter[letter] for letter in chosen]
-        real = [o for o in in_set if o["id"] is not None]
-        runtime.note(self, probs={by_letter[k]["title"]: round(v, 4) for k, v in probs.items()}, qhat=qhat,
-                     qhat_source=source, prediction_set=[o["title"] for o in in_set])
-        if len(in_set) == 1 and real:
+        real = [task_dict(domain.tasks[t]) for t in chosen if t is not None]
+        title = {t.id: t.title for t in tasks}
+        runtime.note(self, probs={title.get(k, NONE_OF_THESE): round(v, 4) for k, v in probs.items()},
+                     qhat=round(qhat, 4), qhat_source=source, permutations=permutations,
+                     prediction_set=[title.get(k, NONE_OF_THESE) for k in chosen])
+        if len(chosen) == 1 and real:
             self.write("task", real[0])
             self.write("candidates", [])
             return Status.SUCCESS

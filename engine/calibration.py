@@ -1,0 +1,156 @@
+"""A fitted calibration: each yes/no prompt's threshold and KNOWNO's q-hat, for one domain and model.
+
+Written by ``bt-action calibrate`` to ``domains/<domain>/calibrated/<model>.yaml`` and found there by a
+session for the model it runs. Each entry carries the fingerprint of the prompt it was fitted for and the
+file the hash of the labelled data, so a changed prompt or data set is reported as stale, not trusted.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .prompts import PromptSet
+
+CALIBRATED_DIR = "calibrated"
+DATA_FILE = "calibration.yaml"
+
+
+@dataclass
+class NodeFit:
+    """A yes/no prompt's fitted threshold and how much signal the model has on it."""
+
+    threshold: float
+    n: int
+    auc: float | None
+    auc_ci: tuple[float, float] | None
+    informative: bool
+    prompt_hash: str
+    accuracy_at_half: float | None = None
+    accuracy_calibrated: float | None = None
+
+
+@dataclass
+class KnownoFit:
+    qhat: float
+    n: int
+    prompt_hash: str
+    permutations: int = 1
+    coverage: float | None = None
+    set_size: float | None = None
+    help_rate: float | None = None
+
+
+@dataclass
+class Calibration:
+    model: str
+    domain: str
+    epsilon: float
+    date: str
+    data_hash: str
+    nodes: dict[str, NodeFit] = field(default_factory=dict)
+    knowno: dict[str, KnownoFit] = field(default_factory=dict)
+    objective: str = "balanced_accuracy"
+    path: Path | None = None
+
+    def save(self, path: Path) -> Path:
+        data = asdict(self)
+        data.pop("path")
+        data = json.loads(json.dumps(data))  # tuples -> lists, for plain YAML
+        path.parent.mkdir(parents=True, exist_ok=True)
+        header = (f"# Fitted by `bt-action calibrate --domain {self.domain} --model {self.model} "
+                  f"--epsilon {self.epsilon}`; do not edit by hand.\n")
+        path.write_text(header + yaml.safe_dump(data, sort_keys=False, width=110), encoding="utf-8")
+        self.path = path
+        return path
+
+    @classmethod
+    def load(cls, path: Path) -> Calibration:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        nodes = {k: NodeFit(**{**v, "auc_ci": tuple(v["auc_ci"]) if v.get("auc_ci") else None})
+                 for k, v in (data.pop("nodes", None) or {}).items()}
+        knowno = {k: KnownoFit(**v) for k, v in (data.pop("knowno", None) or {}).items()}
+        return cls(**data, nodes=nodes, knowno=knowno, path=path)
+
+
+def model_slug(model: str) -> str:
+    """A file name for a model string: ``embedded/smollm2`` -> ``embedded--smollm2``."""
+    model = model.removeprefix("replay:")
+    return "".join(c if c.isalnum() or c in "-_." else "-" for c in model.replace("/", "--"))
+
+
+def calibration_path(domain_path: Path, model: str) -> Path:
+    return domain_path.parent / CALIBRATED_DIR / f"{model_slug(model)}.yaml"
+
+
+def data_hash(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16] if path.is_file() else ""
+
+
+def prompt_fingerprint(prompts: PromptSet, name: str) -> str:
+    """Hash of what a prompt sends apart from the conversation: system template, template, examples."""
+    prompt = prompts.prompts[name]
+    blob = json.dumps([prompts.system, prompt.user, prompt.examples], sort_keys=True, ensure_ascii=False)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+@dataclass
+class Attached:
+    """A calibration as one session uses it: what applies, and what was found stale or missing."""
+
+    calibration: Calibration | None
+    prompts: PromptSet | None
+    warnings: list[str] = field(default_factory=list)
+
+    def node(self, prompt: str) -> tuple[NodeFit | None, str]:
+        """The fit of a yes/no prompt and its status: calibrated, stale (...) or uncalibrated (...)."""
+        return self._entry(self.calibration.nodes if self.calibration else {}, prompt)
+
+    def qhat(self, prompt: str) -> tuple[KnownoFit | None, str]:
+        return self._entry(self.calibration.knowno if self.calibration else {}, prompt)
+
+    def _entry(self, table: dict[str, Any], prompt: str) -> tuple[Any, str]:
+        if self.calibration is None:
+            return None, "uncalibrated"
+        fit = table.get(prompt)
+        if fit is None:
+            return None, "uncalibrated (not in the calibration file)"
+        if self.prompts and prompt in self.prompts.prompts and \
+                fit.prompt_hash != prompt_fingerprint(self.prompts, prompt):
+            return None, "uncalibrated (stale: the prompt changed since calibration)"
+        return fit, "calibrated"
+
+
+def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
+           explicit: Calibration | Path | str | None = None) -> Attached:
+    """Find and check the calibration for ``model``: an explicit file, or the domain's file for the model."""
+    if isinstance(explicit, Calibration):
+        calibration = explicit
+    else:
+        path = Path(explicit) if explicit else (calibration_path(domain_path, model) if domain_path else None)
+        if path is None or not path.is_file():
+            where = f" ({path})" if path else ""
+            return Attached(None, prompts, [f"no calibration for model {model.removeprefix('replay:')}{where}: "
+                                            f"every yes/no node uses P(yes) >= 0.5; run `bt-action calibrate`"])
+        calibration = Calibration.load(path)
+    attached = Attached(calibration, prompts)
+    if domain_path is not None:
+        current = data_hash(domain_path.parent / DATA_FILE)
+        if current and calibration.data_hash != current:
+            attached.warnings.append(f"calibration {calibration.path} is stale: {DATA_FILE} changed since it "
+                                     f"was fitted; re-run `bt-action calibrate`")
+    for name in [*calibration.nodes, *calibration.knowno]:
+        _, status = attached.node(name) if name in calibration.nodes else attached.qhat(name)
+        if "stale" in status:
+            attached.warnings.append(f"calibration of prompt '{name}' is stale (the prompt changed); "
+                                     f"it is used uncalibrated")
+    uninformative = sorted(name for name, fit in calibration.nodes.items() if not fit.informative)
+    if uninformative:
+        attached.warnings.append(f"model {calibration.model} carries no signal on: {', '.join(uninformative)} "
+                                 f"(AUC interval includes 0.5); see each node's `when_uninformative`")
+    return attached
