@@ -19,7 +19,7 @@ from .calibration import DATA_FILE, Calibration, KnownoFit, NodeFit, data_hash, 
 from .domain import Domain
 from .errors import ConfigErrors, did_you_mean
 from .llm.base import Backend
-from .nodes.llm import categories
+from .nodes.llm import categories, expected_answer
 from .nodes.planning import option_runs, preselect, task_dict
 from .prompts import variables
 from .runtime import Message
@@ -76,13 +76,8 @@ class Target:
 
     def label(self, example: Example) -> bool | None:
         """The right yes/no answer for ``example``, or None when it says nothing about this question."""
-        if self.prompt in example.labels:
-            return example.labels[self.prompt]
-        if example.category is None or not self.yes_means:
-            return None
-        if example.category in self.yes_means:
-            return True
-        return False if not self.no_means or example.category in self.no_means else None
+        params = {"prompt": self.prompt, "yes_means": list(self.yes_means), "no_means": list(self.no_means)}
+        return expected_answer(params, example.category, example.labels)
 
 
 def targets(session: Session) -> list[Target]:

@@ -246,6 +246,107 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_eval(args: argparse.Namespace) -> int:
+    from . import report
+    from .cases import load_cases
+    from .domain import load_domain
+    from .evaluate import evaluate, noise_sweep
+    from .load import load_tree
+    from .session import resolve_tree
+
+    domain = load_domain(args.domain)
+    cases = load_cases(domain, args.cases)
+    if args.tag:
+        cases = [c for c in cases if set(args.tag) & set(c.tags)]
+    trees = [load_tree(resolve_tree(t)) for t in args.tree or ["bt_action", "bt_action_plus", "baseline"]]
+    out = Path(args.output or f"reports/{domain.name}")
+    results, oracle_notes = [], []
+    for tree in trees:
+        backend = _eval_backend(args, tree, domain)
+        with _Progress(f"{tree.name}", len(cases)) as progress:
+            result = evaluate(tree, domain, backend, cases, jobs=args.jobs, progress=progress.advance,
+                              budget=args.budget)
+        results.append(result)
+        if hasattr(backend, "unlabelled"):
+            oracle_notes += [f"{tree.name}: {case}: node {node} has no label for {text!r}"
+                             for case, node, text in backend.unlabelled]
+    table = report.markdown(results, domain.name)
+    print(table)
+    for result in results if args.model == "oracle" else []:
+        for miss in result.failures():
+            print(f"oracle miss (a tree bug): {result.tree} {miss['case']} turn {miss['turn']}: "
+                  f"{'; '.join(miss['failures'])}")
+    for note in oracle_notes:
+        print(f"oracle: {note}")
+    extra: dict = {"cases_file": str(args.cases or "cases.yaml")}
+    if args.noise_sweep:
+        ps = [round(0.05 * i, 2) for i in range(7)]
+        sweep = {t.name: noise_sweep(t, domain, cases, ps, repetitions=args.repetitions) for t in trees}
+        extra["noise_sweep"] = sweep
+        for name, points in sweep.items():
+            print(f"noise sweep {name}: " + ", ".join(f"p={p:g}: {m:.2f}" for p, m, _ in points))
+        _try_plot(report.plot_noise, sweep, out / "noise.png", f"{domain.name}: accuracy vs node error rate")
+    (out / "report.md").parent.mkdir(parents=True, exist_ok=True)
+    (out / "report.md").write_text(table, encoding="utf-8")
+    report.write_json(out / "report.json", report.as_json(results, domain.name, extra))
+    _try_plot(report.plot_comparison, results, out / "report.png", f"{domain.name}: {results[0].model}")
+    print(f"wrote {out}/report.md, report.json, report.png", file=sys.stderr)
+    worst = min(r.summary()["accuracy"] for r in results)
+    if args.min_accuracy is not None and worst < args.min_accuracy:
+        print(f"accuracy {worst:.2%} is below --min-accuracy {args.min_accuracy:.2%}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _eval_backend(args: argparse.Namespace, tree, domain):
+    """One back end per tree: the oracle, a cassette per tree (DIR/TREE.json), or the model."""
+    from .llm.replay import RecordingLLM, ReplayLLM
+
+    if args.model == "oracle":
+        from .llm.oracle import OracleLLM
+
+        return OracleLLM(tree, domain)
+    if args.replay:
+        return ReplayLLM(Path(args.replay) / f"{tree.name}.json")
+    from .llm.provider import LiteLLM
+
+    backend = LiteLLM(args.model, api_base=args.api_base, timeout=args.timeout)
+    return RecordingLLM(backend, Path(args.record) / f"{tree.name}.json") if args.record else backend
+
+
+def _try_plot(plot, data, path: Path, title: str) -> None:
+    try:
+        plot(data, path, title)
+    except RuntimeError as exc:
+        print(f"note: {exc}; skipped {path}", file=sys.stderr)
+
+
+class _Progress:
+    """A progress bar on a terminal; a line per tree otherwise."""
+
+    def __init__(self, label: str, total: int):
+        self.label, self.total, self.done, self.bar = label, total, 0, None
+
+    def __enter__(self):
+        if sys.stderr.isatty():
+            from rich.progress import Progress
+
+            self.bar = Progress(transient=True)
+            self.bar.__enter__()
+            self.task = self.bar.add_task(self.label, total=self.total)
+        return self
+
+    def advance(self) -> None:
+        self.done += 1
+        if self.bar:
+            self.bar.advance(self.task)
+
+    def __exit__(self, *exc):
+        if self.bar:
+            self.bar.__exit__(*exc)
+        print(f"{self.label}: {self.done}/{self.total} cases", file=sys.stderr, flush=True)
+
+
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default="embedded/smollm2",
                    help="litellm model string: embedded/smollm2 (default, offline), embedded/PATH.gguf, "
@@ -253,7 +354,8 @@ def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--api-base", help="base URL of an OpenAI-compatible server")
     p.add_argument("--timeout", type=float, default=60.0, help="seconds per LLM call (default 60)")
     cassette = p.add_mutually_exclusive_group()
-    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette file")
+    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette "
+                                                               "(eval: a folder, one cassette per tree)")
     cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
 
 
@@ -337,6 +439,26 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--data", help="labelled examples file (default: the domain's calibration.yaml)")
     p.add_argument("-o", "--output", help="calibration file to write (default: domains/D/calibrated/MODEL.yaml)")
     p.set_defaults(func=cmd_calibrate)
+
+    p = sub.add_parser("eval", help="run the domain's cases on trees and report accuracy, errors and cost",
+                       description="Play every case (domains/D/cases.yaml) on each tree and report accuracy per "
+                                   "category and overall, the paper's six error types, LLM calls, tokens and "
+                                   "seconds per turn: a Markdown table (printed), report.json and report.png. "
+                                   "--model oracle answers every node from the cases' labels (the tree's logic "
+                                   "alone); --noise-sweep flips oracle answers with probability p.")
+    p.add_argument("--tree", action="append", help="tree file or name; repeat to compare "
+                                                   "(default: bt_action, bt_action_plus, baseline)")
+    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    _model_args(p)
+    p.add_argument("--cases", help="cases file (default: the domain's cases.yaml)")
+    p.add_argument("--tag", action="append", help="only cases with this tag (repeatable)")
+    p.add_argument("--jobs", type=int, default=1, help="cases run at once (remote providers; default 1)")
+    p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
+    p.add_argument("-o", "--output", help="report folder (default: reports/DOMAIN)")
+    p.add_argument("--min-accuracy", type=float, help="exit 1 when a tree's case accuracy is below this (0..1)")
+    p.add_argument("--noise-sweep", action="store_true", help="also sweep oracle noise p = 0..0.3")
+    p.add_argument("--repetitions", type=int, default=20, help="noise-sweep repetitions per p (default 20)")
+    p.set_defaults(func=cmd_eval)
     return top
 
 

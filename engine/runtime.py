@@ -30,6 +30,8 @@ class Turn:
     category: str | None = None
     plan: Plan | None = None
     task: Task | None = None
+    proposal: Plan | None = None  # the last plan checked this turn (proposed, or refused by the checker)
+    proposal_problems: list[str] = field(default_factory=list)
     done: bool = False
     waiting: bool = False
     notes: list[dict[str, Any]] = field(default_factory=list)
@@ -102,6 +104,10 @@ class Runtime:
         if category:
             self.turn.category = category
         self.note(node, executed=task.id if task else plan.title or "plan")
+
+    def propose(self, plan: Plan | None, problems: list[str]) -> None:
+        """Record the plan a node checked this turn (evaluation judges what was proposed, not only run)."""
+        self.turn.proposal, self.turn.proposal_problems = plan, list(problems)
 
     def note(self, node: Any, **details: Any) -> None:
         self.turn.notes.append({"node": node.path, **details})

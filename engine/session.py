@@ -51,6 +51,9 @@ class Reply:
         notes: what nodes recorded (probabilities, thresholds, prediction sets, plan problems).
         calls: every LLM call of the turn.
         error: the LLM failure that ended the turn, if any.
+        proposal: the last plan the tree checked this turn (paper's JSON), executed or not.
+        proposal_problems: what the checker found wrong with it (empty when valid).
+        wall_seconds: how long the turn took in all.
     """
 
     text: str
@@ -62,6 +65,9 @@ class Reply:
     notes: list[dict[str, Any]] = field(default_factory=list)
     calls: list[Call] = field(default_factory=list)
     error: str | None = None
+    proposal: dict | None = None
+    proposal_problems: list[str] = field(default_factory=list)
+    wall_seconds: float = 0.0
 
     @property
     def llm_calls(self) -> int:
@@ -77,7 +83,8 @@ class Reply:
 
     def as_dict(self) -> dict[str, Any]:
         return {"text": self.text, "category": self.category, "plan": self.plan, "task": self.task,
-                "done": self.done, "error": self.error, "llm_calls": self.llm_calls, "tokens": self.tokens,
+                "done": self.done, "error": self.error, "proposal": self.proposal,
+                "proposal_problems": self.proposal_problems, "llm_calls": self.llm_calls, "tokens": self.tokens,
                 "llm_seconds": round(self.seconds, 3), "trace": self.trace, "notes": self.notes}
 
 
@@ -185,6 +192,7 @@ class Session:
 
     def send(self, text: str) -> Reply:
         """The user says ``text``; tick until the tree settles and return the robot's reply."""
+        started = time.perf_counter()
         self.add_message("user", text)
         self.runtime.turn = turn = Turn()
         self.gateway.start_turn()
@@ -206,7 +214,8 @@ class Session:
             self.runtime.say(NO_MATCH_REPLY, turn.category or "fallback")
         reply = Reply(" ".join(turn.said), turn.category, turn.plan.as_json() if turn.plan else None,
                       turn.task.id if turn.task else None, turn.done, trace, turn.notes,
-                      list(self.gateway.calls), error)
+                      list(self.gateway.calls), error, turn.proposal.as_json() if turn.proposal else None,
+                      turn.proposal_problems, time.perf_counter() - started)
         self.transcript.write("turn", reply=reply.as_dict(), calls=[c.as_dict() for c in reply.calls])
         return reply
 

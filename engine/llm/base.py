@@ -38,6 +38,7 @@ class Raw:
     top_logprobs: list[dict[str, float]] | None = None
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    seconds: float | None = None  # set by a replayed recording: how long the real call took
 
 
 @dataclass
@@ -183,7 +184,8 @@ class Gateway:
                 if exc.kind != "unparseable":
                     raise
                 continue
-            self.calls.append(self._record(node, kind, key, time.perf_counter() - started, raw, value))
+            seconds = raw.seconds if raw.seconds is not None else time.perf_counter() - started
+            self.calls.append(self._record(node, kind, key, seconds, raw, value))
             self._cache[key] = (raw, value)
             return value, raw
         raise last_error  # type: ignore[misc]

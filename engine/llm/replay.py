@@ -7,6 +7,7 @@ missing recording, which fails loudly and names the node, instead of silently an
 from __future__ import annotations
 
 import json
+import time
 from dataclasses import asdict
 from pathlib import Path
 
@@ -59,7 +60,9 @@ class RecordingLLM(Backend):
         self.data.update(model=backend.model, has_logprobs=backend.has_logprobs)
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        started = time.perf_counter()
         raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
+        raw.seconds = round(time.perf_counter() - started, 3)
         self.data["recordings"][_key(node, messages, max_tokens, logprobs, schema)] = asdict(raw)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.path.write_text(json.dumps(self.data, indent=1, sort_keys=True, ensure_ascii=False) + "\n",

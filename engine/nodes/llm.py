@@ -36,6 +36,19 @@ def categories(value) -> list[str]:
     return [value] if isinstance(value, str) else list(value or [])
 
 
+def expected_answer(params: dict, category: str | None, labels: dict[str, bool]) -> bool | None:
+    """The right yes/no answer of a check for a request of ``category``: an explicit label for its prompt,
+    else what ``yes_means``/``no_means`` imply; None when neither says anything about it."""
+    if params.get("prompt") in labels:
+        return labels[params["prompt"]]
+    yes, no = categories(params.get("yes_means")), categories(params.get("no_means"))
+    if category is None or not yes:
+        return None
+    if category in yes:
+        return True
+    return False if not no or category in no else None
+
+
 @leaf("llm_check", "condition",
       "Ask the LLM a yes/no question; succeed when P(yes) reaches the node's (calibrated) threshold.",
       params=CHECK_PARAMS, required=("prompt",), prompt_params=("prompt",),

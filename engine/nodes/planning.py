@@ -106,11 +106,13 @@ class KnowNo(EngineBehaviour):
 class ValidatePlan(EngineBehaviour):
     def run(self) -> Status:
         value = self.read("plan")
+        plan = None
         try:
-            report = check_plan(parse_plan(value), self.runtime.domain)
-            problems = report.messages()
+            plan = parse_plan(value)
+            problems = check_plan(plan, self.runtime.domain).messages()
         except ValueError as exc:
             problems = [str(exc)]
+        self.runtime.propose(plan, problems)
         self.write("errors", problems)
         self.runtime.note(self, valid=not problems, problems=problems)
         return Status.FAILURE if problems else Status.SUCCESS

@@ -1,0 +1,105 @@
+"""Case datasets: scripted dialogues with what the robot must do at each user turn (``cases.yaml``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .domain import Domain
+from .errors import ConfigError, ConfigErrors, did_you_mean
+from .schema import validate
+from .source import Document, read
+
+CASES_FILE = "cases.yaml"
+
+
+@dataclass(frozen=True)
+class Expect:
+    """What one turn must show; every field is optional (None: not checked)."""
+
+    category: str | None = None
+    executes: str | None = None
+    offers: tuple[str, ...] | None = None
+    plan: dict[str, Any] | None = None  # valid, contains, omits
+    declines: bool | None = None
+    reason_mentions: tuple[str, ...] = ()
+    done: bool | None = None
+    reaches: tuple[str, ...] = ()
+    max_llm_calls: int | None = None
+    task: str | None = None  # the known task a modification changes (the oracle's KNOWNO answer)
+
+
+@dataclass(frozen=True)
+class CaseTurn:
+    user: str
+    expect: Expect
+    labels: dict[str, bool] = field(default_factory=dict, hash=False)
+
+
+@dataclass(frozen=True)
+class Case:
+    id: str
+    turns: tuple[CaseTurn, ...]
+    description: str = ""
+    source: str = ""
+    tags: tuple[str, ...] = ()
+
+    @property
+    def category(self) -> str | None:
+        """The case's category: what its last turn with an expected category is."""
+        return next((t.expect.category for t in reversed(self.turns) if t.expect.category), None)
+
+
+def cases_path(domain: Domain) -> Path:
+    return domain.path.parent / CASES_FILE
+
+
+def load_cases(domain: Domain, path: str | Path | None = None) -> list[Case]:
+    """A domain's cases (or the file at ``path``), schema-checked and checked against the domain."""
+    path = Path(path) if path else cases_path(domain)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no cases; write them there (schema: schemas/cases.schema.json)")
+    doc = read(path)
+    errors = validate(doc, "cases") or check_cases(doc, domain)
+    if errors:
+        raise ConfigErrors(errors)
+    return [_case(raw) for raw in doc.data["cases"]]
+
+
+def check_cases(doc: Document, domain: Domain) -> list[ConfigError]:
+    """Unique ids; task, action and item names that exist in the domain."""
+    errors, seen = [], set()
+    names = set(domain.items) | set(domain.actions)
+    for i, raw in enumerate(doc.data["cases"]):
+        if raw["id"] in seen:
+            errors.append(doc.error(f"/cases/{i}/id", f"duplicate case id '{raw['id']}'", "make ids unique"))
+        seen.add(raw["id"])
+        for j, turn in enumerate(raw["turns"]):
+            where = f"/cases/{i}/turns/{j}/expect"
+            expect = turn.get("expect") or {}
+            tasks = [(key, expect[key]) for key in ("executes", "task") if key in expect]
+            tasks += [(f"offers/{k}", t) for k, t in enumerate(expect.get("offers", []))]
+            for pointer, task in tasks:
+                if task not in domain.tasks:
+                    errors.append(doc.error(f"{where}/{pointer}", f"unknown task '{task}'",
+                                            did_you_mean(task, domain.tasks)))
+            for key in ("contains", "omits"):
+                for k, name in enumerate((expect.get("plan") or {}).get(key, [])):
+                    if name not in names:
+                        errors.append(doc.error(f"{where}/plan/{key}/{k}", f"'{name}' is neither an action nor "
+                                                f"an item of the domain", did_you_mean(name, names)))
+    return errors
+
+
+def _case(raw: dict[str, Any]) -> Case:
+    turns = []
+    for turn in raw["turns"]:
+        e = turn.get("expect") or {}
+        expect = Expect(e.get("category"), e.get("executes"),
+                        tuple(e["offers"]) if "offers" in e else None, e.get("plan"), e.get("declines"),
+                        tuple(e.get("reason_mentions", ())), e.get("done"), tuple(e.get("reaches", ())),
+                        e.get("max_llm_calls"), e.get("task"))
+        turns.append(CaseTurn(turn["user"], expect, dict(turn.get("labels", {}))))
+    return Case(raw["id"], tuple(turns), raw.get("description", ""), raw.get("source", ""),
+                tuple(raw.get("tags", ())))

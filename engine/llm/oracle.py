@@ -1,0 +1,137 @@
+"""The oracle: a perfect model built from a case's labels, to measure a tree's logic apart from any model.
+
+Every yes/no check is answered from the turn's labels or from the expected category through the node's
+``yes_means``/``no_means``; KNOWNO and choices pick the expected task (or spread over the offered ones);
+text nodes say what a good robot would (offering the expected tasks, naming the reason); plans are the
+expected edit applied by the planner. With ``noise`` p, each yes/no answer is flipped and each letter
+replaced by a wrong one with probability p (seeded), to ask how accurate a model's nodes must be.
+
+An evaluation test double in the sense that it needs the labels, which a conversation does not have:
+use it with ``bt-action eval --model oracle``, never in a conversation.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+import re
+from typing import Any
+
+from ..build import build
+from ..edit import Edit
+from ..nodes.llm import expected_answer
+from ..registry import default_registry
+from .base import Backend, Raw
+
+_OPTION = re.compile(r"^\s*([A-Z])\) (.+?)\s*$", re.MULTILINE)
+NONE_TITLE = "none of these"
+
+
+class OracleLLM(Backend):
+    """Answers from the current case turn (set by ``begin_turn``); ``unlabelled`` lists nodes it had to guess."""
+
+    has_logprobs = False
+
+    def __init__(self, tree, domain, *, noise: float = 0.0, seed: int = 0):
+        self.model = "oracle" if not noise else f"oracle+noise{noise:g}"
+        self.domain, self.noise = domain, noise
+        self.rng = random.Random(seed)
+        built = build(tree, default_registry())
+        self.nodes = {path: b for path, b in built.behaviours.items() if hasattr(b, "spec")}
+        self.case = self.turn = None
+        self.unlabelled: list[tuple[str, str, str]] = []  # (case, node, user text)
+
+    def begin_turn(self, case, turn) -> None:
+        self.case, self.turn = case, turn
+
+    # -- answers -----------------------------------------------------------------------------------
+
+    def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        behaviour = self.nodes.get(node)
+        node_type = behaviour.spec.type if behaviour else ""
+        if node_type in ("llm_check", "confirm"):
+            return Raw(self._yes_no(node, behaviour.params))
+        if node_type in ("knowno", "llm_choice"):
+            return self._letter(messages[-1]["content"])
+        if schema is not None:
+            return Raw(json.dumps(self._json(schema)))
+        return Raw(self._text(node_type))
+
+    def _yes_no(self, node: str, params: dict) -> str:
+        expect = self.turn.expect
+        answer = expected_answer(params, expect.category, self.turn.labels)
+        if answer is None:
+            self.unlabelled.append((self.case.id, node, self.turn.user))
+            answer = False
+        if self.noise and self.rng.random() < self.noise:
+            answer = not answer
+        reason = f" I can't do that because of: {', '.join(expect.reason_mentions)}." if expect.reason_mentions else ""
+        return ("yes." if answer else "no.") + reason
+
+    def _expected_titles(self) -> list[str]:
+        e = self.turn.expect
+        ids = [e.executes or e.task] if (e.executes or e.task) else list(e.offers or [])
+        return [self.domain.tasks[i].title for i in ids if i in self.domain.tasks]
+
+    def _letter(self, prompt: str) -> Raw:
+        options = {title: letter for letter, title in _OPTION.findall(prompt)}
+        wanted = [options[t] for t in self._expected_titles() if t in options] or \
+            [options.get(NONE_TITLE, next(iter(options.values()), "A"))]
+        if self.noise and self.rng.random() < self.noise:
+            wrong = [letter for letter in options.values() if letter not in wanted]
+            wanted = [self.rng.choice(wrong)] if wrong else wanted
+        share = 1.0 / len(wanted)
+        return Raw(wanted[0], [{letter: math.log(share) for letter in wanted}])
+
+    def _text(self, node_type: str) -> str:
+        e = self.turn.expect
+        titles = self._expected_titles()
+        if node_type == "single_prompt":
+            return self._baseline()
+        if e.category == "ambiguous" and titles:
+            return "Would you like " + " or ".join(titles) + "?"
+        if e.reason_mentions:
+            return "Sorry, I can't do that because of: " + ", ".join(e.reason_mentions) + "."
+        return "Here is what I will do. Does that sound good?"
+
+    def _baseline(self) -> str:
+        e = self.turn.expect
+        titles = self._expected_titles()
+        if e.category == "clear" and titles:
+            return f"I will start the task for: {titles[0]}"
+        if e.category == "modification" and e.plan is not None:
+            return "Here is the new sequence: " + json.dumps(self._plan())
+        if e.category == "ambiguous":
+            return "Would you like " + (" or ".join(titles) if titles else "something from my menu") + "?"
+        return "Sorry, I can't do that" + (f" because of: {', '.join(e.reason_mentions)}" if e.reason_mentions
+                                           else "") + "."
+
+    def _edit(self) -> Edit | None:
+        e = self.turn.expect
+        base = e.task or e.executes
+        if base not in self.domain.tasks:
+            return None
+        plan = e.plan or {}
+        in_base = {a for s in self.domain.tasks[base].steps for a in s.args if isinstance(a, str)}
+        remove = tuple(n for n in plan.get("omits", []) if n in self.domain.items and n in in_base)
+        add = tuple(n for n in plan.get("contains", []) if n in self.domain.items and n not in in_base)
+        return Edit(base, remove=remove, add=add)
+
+    def _plan(self) -> dict[str, Any]:
+        from ..planner import apply_edit
+
+        edit = self._edit()
+        if edit is None:
+            return {"sequence": []}
+        try:
+            return apply_edit(edit, self.domain).as_json()
+        except Exception:  # the planner refused the expected edit: a perfect model could not do better
+            return {"sequence": [{"step": str(i), "action": s.text}
+                                 for i, s in enumerate(self.domain.tasks[edit.base_task].steps, 1)]}
+
+    def _json(self, schema: dict[str, Any]) -> dict[str, Any]:
+        if "base_task" in schema.get("properties", {}):
+            edit = self._edit()
+            return edit.as_dict() if edit else {"base_task": next(iter(self.domain.tasks))}
+        return self._plan()
