@@ -220,6 +220,7 @@ class Domain:
     actions: Mapping[str, Action]
     tasks: Mapping[str, Task]
     path: Path | None = None
+    plan_use_up: tuple[str, ...] = ()  # item kinds a plan must not leave over (plans.use_up)
 
     # -- lookups --------------------------------------------------------------------------------
 
@@ -436,8 +437,12 @@ def check_domain(doc: Document) -> list[ConfigError]:
     limits = _limits(data)
 
     errors += _check_items(doc, raw_items, items, kinds)
+    unsound = {name for name, raw in raw_items.items() if not _sound_stock(raw)}
     for name, raw in raw_actions.items():
-        errors += _check_action(doc, pointer_join("/actions", name), raw, items, kinds, limits)
+        found = _check_action(doc, pointer_join("/actions", name), raw, items, kinds, limits)
+        errors += found
+        if found or actions[name] is None or not _sound_effects(actions[name]):
+            unsound.add(name)
 
     end_with: list[str] = []
     raw_end = _mapping(data.get("plans")).get("end_with")
@@ -452,15 +457,62 @@ def check_domain(doc: Document) -> list[ConfigError]:
                                         did_you_mean(action, actions)))
         if len(end_with) != len(raw_end):
             end_with = []  # do not judge tasks' endings against a broken rule
+    use_up = _mapping(data.get("plans")).get("use_up")
+    for index, kind in enumerate(use_up if isinstance(use_up, list) else []):
+        if isinstance(kind, str) and kind not in kinds:
+            errors.append(doc.error(f"/plans/use_up/{index}", f"unknown item kind {kind!r}",
+                                    did_you_mean(kind, kinds)))
+            unsound.add(kind)
 
     # Steps are checked against what is left once the errors above are set aside, so that one mistake
     # in an action or an item is not reported again at every step that uses it.
     usable_items = {name: item if item.kind in kinds else replace(item, kind=None)
                     for name, item in items.items()}
     usable_actions = {name: _usable(action, kinds, items) for name, action in actions.items()}
+    simulate = Simulation(usable_actions, usable_items, _strings(use_up), unsound)
     errors += _check_tasks(doc, _mapping(data.get("tasks")), usable_actions, usable_items, limits,
-                           end_with)
+                           end_with, simulate)
     return errors
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """What a known task is simulated against at load time; ``unsound`` names the items, actions and kinds
+    whose data is wrong (already reported), so that tasks using them are not simulated at all."""
+
+    actions: Mapping[str, Action | None]
+    items: Mapping[str, Item]
+    use_up: tuple[str, ...]
+    unsound: set[str]
+
+    def errors(self, doc: Document, base: str, texts: list[str]) -> list[ConfigError]:
+        calls = [parse_call(text) for text in texts]
+        if self.unsound & set(self.use_up) or any(
+                name in self.unsound or any(i in self.unsound for i in self._items(name, args))
+                for name, args in calls):
+            return []
+        from .simulation import flow_problems
+
+        problems = flow_problems(texts, [(self.actions[n], a) for n, a in calls], self.actions, self.items,
+                                 self.use_up)
+        return [doc.error(f"{base}/steps/{p.step - 1}", p.message, p.hint) for p in problems]
+
+    def _items(self, name: str, args: list[Arg]) -> set[str]:
+        consumes, produces = self.actions[name].bind(args)
+        return set(consumes) | set(produces)
+
+
+def _sound_stock(raw: Any) -> bool:
+    stock = _mapping(raw).get("stock", 0)
+    return isinstance(stock, int) and not isinstance(stock, bool) and stock >= 0
+
+
+def _sound_effects(action: Action) -> bool:
+    """Every effect quantity is a whole number of at least 1 or names a number parameter."""
+    numbers = {p.name for p in action.params if p.type == "number"}
+    return all((isinstance(q, int) and not isinstance(q, bool) and q >= 1)
+               or (isinstance(q, str) and q.startswith("$") and q[1:] in numbers)
+               for effects in (action.consumes, action.produces) for q in effects.values())
 
 
 def _usable(action: Action | None, kinds: Mapping[str, str], items: Mapping[str, Item]
@@ -622,7 +674,8 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
 
 
 def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
-                 items: dict[str, Item], limits: Limits, end_with: list[str]) -> list[ConfigError]:
+                 items: dict[str, Item], limits: Limits, end_with: list[str],
+                 simulate: Simulation) -> list[ConfigError]:
     errors = []
     owners: dict[str, str] = {}
     for task_id, raw in tasks.items():
@@ -651,17 +704,22 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
                                     f"task {task_id!r} has {len(steps)} steps; limits.max_steps is "
                                     f"{limits.max_steps}", "shorten it or raise limits.max_steps"))
         last = None
+        clean = True
         for index, text in enumerate(steps):
             if not isinstance(text, str):
+                clean = False
                 continue
             name, _, problems = _check_call(text, actions, items)
             last = name
+            clean = clean and not problems and actions.get(name) is not None
             for problem in problems:
                 errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
         if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:
             errors.append(doc.error(f"{base}/steps/{len(steps) - 1}",
                                     f"a task must end with {_or(end_with)}, not {last!r}",
                                     "add a final step calling " + _or(end_with)))
+        if clean:
+            errors += simulate.errors(doc, base, steps)
     return errors
 
 
@@ -719,6 +777,7 @@ def _build(doc: Document) -> Domain:
         persona=Persona(persona["name"], persona["role"], persona["greeting"]),
         limits=_limits(data),
         plan_end=tuple(_mapping(data.get("plans")).get("end_with", ())),
+        plan_use_up=tuple(_mapping(data.get("plans")).get("use_up", ())),
         item_kinds=dict(data["item_kinds"]),
         items=items,
         actions=actions,

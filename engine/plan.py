@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .domain import Domain, parse_call
+from .simulation import Problem, flow_problems
 
 
 @dataclass
@@ -26,15 +27,6 @@ class Plan:
 
 
 @dataclass
-class Problem:
-    step: int  # 1-based; 0 for the plan as a whole
-    message: str
-
-    def __str__(self) -> str:
-        return f"step {self.step}: {self.message}" if self.step else self.message
-
-
-@dataclass
 class Report:
     plan: Plan
     problems: list[Problem] = field(default_factory=list)
@@ -45,6 +37,12 @@ class Report:
 
     def messages(self) -> list[str]:
         return [str(p) for p in self.problems]
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain data: validity, the steps, and each problem with its step, that step's text and a hint."""
+        return {"valid": self.valid, "steps": list(self.plan.steps),
+                "problems": [{"step": p.step, "action": self.plan.steps[p.step - 1] if p.step else None,
+                              "message": p.message, "hint": p.hint} for p in self.problems]}
 
 
 def parse_plan(value: Any) -> Plan:
@@ -76,26 +74,37 @@ def _action_text(entry: Any, index: int) -> str:
 
 
 def check_plan(plan: Plan, domain: Domain) -> Report:
-    """Every problem of a plan: actions, argument counts, types and bounds, length, and how it ends."""
+    """Every problem of a plan, by step: each call (action, argument count, types, bounds), then a
+    simulation of the stock (nothing used before it is made or beyond what is in stock; nothing of a
+    ``plans.use_up`` kind left over), the length, and how it ends."""
     report = Report(plan)
+    problems = report.problems
     if not plan.steps:
-        report.problems.append(Problem(0, "the plan has no steps"))
+        ends = f": it ends with {' or '.join(f'{a}()' for a in domain.plan_end)}" if domain.plan_end else ""
+        problems.append(Problem(0, "the plan has no steps", "write the calls that perform the task" + ends))
         return report
     if len(plan.steps) > domain.limits.max_steps:
-        report.problems.append(Problem(0, f"the plan has {len(plan.steps)} steps; at most "
-                                          f"{domain.limits.max_steps} are allowed"))
+        problems.append(Problem(0, f"the plan has {len(plan.steps)} steps; at most "
+                                   f"{domain.limits.max_steps} are allowed"))
+    calls = []
     for index, text in enumerate(plan.steps, 1):
-        for problem in domain.check_call(text):
-            hint = f" ({problem.hint})" if problem.hint else ""
-            report.problems.append(Problem(index, f"{text}: {problem.message}{hint}"))
+        found = domain.check_call(text)
+        problems += [Problem(index, f"{text}: {p.message}", p.hint) for p in found]
+        if found:
+            calls.append(None)
+        else:
+            name, args = parse_call(text)
+            calls.append((domain.actions[name], args))
+    problems += flow_problems(plan.steps, calls, domain.actions, domain.items, domain.plan_use_up)
     if domain.plan_end:
         try:
             last = parse_call(plan.steps[-1])[0]
         except ValueError:
             last = None
         if last not in domain.plan_end:
-            report.problems.append(Problem(len(plan.steps), "the plan must end with "
-                                           + " or ".join(f"{a}()" for a in domain.plan_end)))
+            problems.append(Problem(len(plan.steps), "the plan must end with "
+                                    + " or ".join(f"{a}()" for a in domain.plan_end)))
+    problems.sort(key=lambda p: p.step)
     return report
 
 

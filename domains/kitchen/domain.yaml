@@ -19,6 +19,7 @@ limits:
 
 plans:
   end_with: [serve, report_completion]   # a meal ends by serving it; cleaning ends by reporting
+  use_up: [prepared, toast, equipment]   # nothing cooked or toasted is left over; tools go back
 
 item_kinds:
   ingredient: A raw ingredient from the pantry; it must be cooked or prepared before it is served.

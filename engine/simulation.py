@@ -1,0 +1,255 @@
+"""Stock simulation over action effects: what a sequence of calls uses and makes, step by step.
+
+``run`` replays calls against the items' starting stock and records every shortage (an item used before
+enough of it was made or is in stock) and every leftover (units of a ``plans.use_up`` kind made but never
+used). ``flow_problems`` turns a run into per-step messages a user and an LLM can act on; ``makers`` and
+``users`` say which calls make or use an item (for those messages and for the planner).
+
+Used by ``engine.plan.check_plan``, the planner, and the domain loader for every known task.
+"""
+
+from __future__ import annotations
+
+import difflib
+import itertools
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+from .domain import _PLACEHOLDER, Action, Arg, Item, _allowed_items, _or, parse_call, resolve_item_ref
+
+Call = tuple[Action, Sequence[Arg]]  # an action and its (already checked) arguments
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with a plan: at a step (1-based; 0 for the plan as a whole), with a hint."""
+
+    step: int
+    message: str
+    hint: str = ""
+
+    def __str__(self) -> str:
+        text = self.message + (f" ({self.hint})" if self.hint else "")
+        return f"step {self.step}: {text}" if self.step else text
+
+
+@dataclass(frozen=True)
+class Shortage:
+    step: int
+    item: str
+    needed: int
+    available: int
+
+
+@dataclass(frozen=True)
+class Leftover:
+    step: int  # the last step that made the item
+    item: str
+    amount: int
+    made: int
+    used: int
+
+
+@dataclass
+class Run:
+    """The outcome of replaying calls: per-step effects (None for a skipped step), what went wrong, the end."""
+
+    effects: list[tuple[dict[str, int], dict[str, int]] | None]
+    shortages: list[Shortage] = field(default_factory=list)
+    leftovers: list[Leftover] = field(default_factory=list)
+    stock: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return not (self.shortages or self.leftovers)
+
+
+def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequence[str] = ()) -> Run:
+    """Replay ``calls`` (None: a step whose effects are unknown, skipped) against the starting stock.
+
+    A short step is recorded and then treated as done (the stock goes below zero), so one missing step
+    is reported once, not again at every later step.
+    """
+    stock = {name: item.stock for name, item in items.items()}
+    made: dict[str, int] = {}
+    used: dict[str, int] = {}
+    last_maker: dict[str, int] = {}
+    out = Run([])
+    for number, call in enumerate(calls, 1):
+        if call is None:
+            out.effects.append(None)
+            continue
+        consumes, produces = call[0].bind(call[1])
+        out.effects.append((consumes, produces))
+        for item, amount in consumes.items():
+            have = stock.get(item, 0)
+            if have < amount:
+                out.shortages.append(Shortage(number, item, amount, max(have, 0)))
+            stock[item] = have - amount
+        for item, amount in produces.items():
+            stock[item] = stock.get(item, 0) + amount
+        for item in {*consumes, *produces}:  # a tool used and given back is neither made nor used
+            net = produces.get(item, 0) - consumes.get(item, 0)
+            if net > 0:
+                made[item] = made.get(item, 0) + net
+                last_maker[item] = number
+            elif net < 0:
+                used[item] = used.get(item, 0) - net
+    kinds = set(use_up)
+    for item, step in sorted(last_maker.items(), key=lambda pair: pair[1]):
+        extra = stock[item] - items[item].stock if item in items else 0
+        if extra > 0 and items[item].kind in kinds:
+            out.leftovers.append(Leftover(step, item, extra, made[item], used.get(item, 0)))
+    out.stock = stock
+    return out
+
+
+# --------------------------------------------------------------------------------------------------
+# Who makes and who uses an item
+
+
+def binding_for(action: Action, key: str, item: str, items: Mapping[str, Item]) -> dict[str, str] | None:
+    """Item-parameter values under which the effect key ``key`` of ``action`` names ``item`` (None: never)."""
+    params = {p.name: p for p in action.params}
+    if key.startswith("$") and not key.startswith("${"):
+        param = params.get(key[1:])
+        ok = param is not None and param.type == "item" and item in _allowed_items(param, items)
+        return {key[1:]: item} if ok else None
+    refs = _PLACEHOLDER.findall(key)
+    if not refs:
+        return {} if key == item else None
+    if any(ref not in params for ref in refs):
+        return None
+    for combo in itertools.product(*(_allowed_items(params[ref], items) for ref in refs)):
+        values = dict(zip(refs, combo))
+        if resolve_item_ref(key, values) == item:
+            return values
+    return None
+
+
+def _net(action: Action, section: str, item: str, items: Mapping[str, Item]) -> dict[str, str] | None:
+    """A binding under which ``action`` has ``item`` in ``section`` but not in the other section."""
+    mine, other = (action.produces, action.consumes) if section == "produces" else (action.consumes,
+                                                                                      action.produces)
+    for key in mine:
+        values = binding_for(action, key, item, items)
+        if values is None:
+            continue
+        if not any(_names(other_key, values) == item for other_key in other):
+            return values
+    return None
+
+
+def _names(key: str, values: Mapping[str, str]) -> str | None:
+    try:
+        return resolve_item_ref(key, values)
+    except KeyError:  # names an unbound parameter
+        return None
+
+
+def makers(item: str, actions: Mapping[str, Action | None], items: Mapping[str, Item]
+           ) -> list[tuple[Action, dict[str, str]]]:
+    """The actions that make ``item`` (more than they use of it), each with the item arguments it takes."""
+    return [(a, values) for a in actions.values() if a is not None
+            and (values := _net(a, "produces", item, items)) is not None]
+
+
+def users(item: str, actions: Mapping[str, Action | None], items: Mapping[str, Item]
+          ) -> list[tuple[Action, dict[str, str]]]:
+    """The actions that use ``item`` up (more than they give back), each with the item arguments it takes."""
+    return [(a, values) for a in actions.values() if a is not None
+            and (values := _net(a, "consumes", item, items)) is not None]
+
+
+def template(action: Action, values: Mapping[str, Arg]) -> str:
+    """A call with the given arguments and parameter names for the others: ``place_on_plate(egg, count)``."""
+    return f"{action.name}({', '.join(str(values.get(p.name, p.name)) for p in action.params)})"
+
+
+# --------------------------------------------------------------------------------------------------
+# Messages
+
+
+def flow_problems(texts: Sequence[str], calls: Sequence[Call | None], actions: Mapping[str, Action | None],
+                  items: Mapping[str, Item], use_up: Sequence[str] = ()) -> list[Problem]:
+    """Every order and quantity problem of a plan whose steps are ``texts`` (``calls``: their checked
+    form, None for a step that failed its own checks), by step."""
+    result = run(calls, items, use_up)
+    problems = []
+    for short in result.shortages:
+        problems.append(_shortage(short, texts, result, actions, items))
+    for left in result.leftovers:
+        problems.append(_leftover(left, texts, result, actions, items))
+    return sorted(problems, key=lambda p: p.step)
+
+
+def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items) -> Problem:
+    step, item, have = short.step, short.item, short.available
+    stock = items[item].stock
+    message = f"{texts[step - 1]} needs {short.needed} {item} but "
+    if have:
+        message += f"only {have} {'is' if have == 1 else 'are'} available by then"
+    elif stock:
+        message += f"all {stock} in stock are used up by then"
+    else:
+        message += "none has been made yet"
+    later = next((n for n in range(step + 1, len(texts) + 1)
+                  if (effects := result.effects[n - 1]) and effects[1].get(item)), None)
+    broken = next((n for n in range(step - 1, 0, -1)
+                   if result.effects[n - 1] is None and _may(texts[n - 1], item, "produces", actions, items)),
+                  None)
+    found = [template(a, v) for a, v in makers(item, actions, items)]
+    if broken:
+        hint = f"step {broken}, {texts[broken - 1]}, is wrong and may be meant to make it: fix step {broken}"
+    elif later:
+        hint = f"step {later}, {texts[later - 1]}, makes {item} only later: move it before this step"
+    elif found and (have or stock):
+        hint = f"{_or(found)} makes more {item}: add it before this step, or use fewer"
+    elif found:
+        hint = f"{_or(found)} makes {item}: add it before this step"
+    elif have:
+        hint = f"nothing makes more {item}: use at most {have}"
+    elif stock:
+        hint = f"nothing makes more {item}: use less of it in the steps before"
+    else:
+        hint = f"no action makes {item} and none is in stock: remove this step"
+    return Problem(step, message, hint)
+
+
+def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items) -> Problem:
+    message = f"{texts[left.step - 1]} makes {left.item}, but "
+    if left.amount == left.made:
+        message += "it is left over at the end" if left.made == 1 else f"all {left.made} are left over at the end"
+    else:
+        message += f"{left.amount} of the {left.made} made {'is' if left.amount == 1 else 'are'} left over at the end"
+    broken = next((n for n in range(len(texts), left.step, -1) if result.effects[n - 1] is None
+                   and _may(texts[n - 1], left.item, "consumes", actions, items)), None)
+    found = [template(a, v) for a, v in users(left.item, actions, items)]
+    made_here = result.effects[left.step - 1][1].get(left.item, 0)
+    fewer = "make fewer" if made_here > left.amount else "remove this step"
+    if broken:
+        hint = f"step {broken}, {texts[broken - 1]}, is wrong and may be meant to use it: fix step {broken}"
+    elif found:
+        hint = f"use {'it' if left.amount == 1 else 'them'} up with {_or(found)}, or {fewer}"
+    else:
+        hint = fewer
+    return Problem(left.step, message, hint)
+
+
+def _may(text: str, item: str, section: str, actions: Mapping[str, Action | None],
+         items: Mapping[str, Item]) -> bool:
+    """Whether a step that failed its checks looks meant to make (``section`` "produces") or use up
+    ("consumes") ``item``: its action (or the closest one) does so with arguments like the step's."""
+    try:
+        name, args = parse_call(text)
+    except ValueError:
+        return False
+    known = [a for a in actions if actions[a] is not None]
+    if name not in known:
+        close = difflib.get_close_matches(name, known, n=1, cutoff=0.75)
+        name = close[0] if close else ""
+    action = actions.get(name)
+    values = _net(action, section, item, items) if action else None
+    words = [a for a in args if isinstance(a, str)]
+    return values is not None and all(difflib.get_close_matches(v, words, n=1, cutoff=0.75)
+                                      for v in values.values())
