@@ -2,9 +2,9 @@
 #
 # A robot barista behind a café counter. Every drink is made in a cup taken from the stack: the cup holds
 # "drink" (one unit per drink being made), which each adding step needs and gives back, and which
-# serve_drink hands over. Grounds, hot water and steamed milk are made for the drink in progress and must
-# all go into it: nothing prepared is left over at the end of a task. Quantities are in doses (coffee),
-# portions (milk, water), pumps (syrup), spoons and scoops.
+# serve_drink hands over, all the order's drinks at once, as the last step. Grounds, hot water and
+# steamed milk are made for the drink in progress and must all go into it: nothing prepared is left over.
+# Quantities are in doses (coffee), portions (milk, water), pumps (syrup), spoons and scoops.
 domain: barista
 title: Café barista
 persona:
@@ -19,7 +19,8 @@ limits:
   max_steps: 24         # enough for two or three drinks in one order
 
 plans:
-  end_with: [serve_drink]   # an order is finished when its (last) drink is on the counter
+  end_with: [serve_drink]                  # an order is finished when its drinks are on the counter
+  use_up: [prepared, steamed_milk, drink]  # grounds, hot water and steamed milk go into a drink; all are served
 
 item_kinds:
   cup: A clean cup from the stack, by size; every drink is made in one.
@@ -314,8 +315,11 @@ actions:
     consumes: {takeaway_lid: 1, drink: 1}
     produces: {drink: 1}
   serve_drink:
-    description: Puts the finished drink on the counter and calls the customer.
-    consumes: {drink: 1}
+    description: >-
+      Puts the finished drinks of the order on the counter and calls the customer; an order is served once,
+      with every drink made for it.
+    params: [{name: drinks, type: number, min: 1, max: 4, description: drinks in the order}]
+    consumes: {drink: $drinks}
 
 tasks:
   espresso:
@@ -326,7 +330,7 @@ tasks:
       - take_cup(espresso_cup)
       - grind_beans(house_blend, 1)
       - pull_shots(house_blend, 1)
-      - serve_drink()
+      - serve_drink(1)
 
   americano:
     title: americano
@@ -338,7 +342,7 @@ tasks:
       - pull_shots(house_blend, 2)
       - heat_water(2)
       - pour_hot_water(2)
-      - serve_drink()
+      - serve_drink(1)
 
   cappuccino:
     title: cappuccino
@@ -354,7 +358,7 @@ tasks:
       - pour_milk(steamed_whole_milk, 1)
       - spoon_foam(steamed_whole_milk)
       - add_topping(cocoa_dusting)
-      - serve_drink()
+      - serve_drink(1)
 
   caffe_latte:
     title: caffe latte
@@ -366,7 +370,7 @@ tasks:
       - pull_shots(house_blend, 2)
       - steam_milk(whole_milk, 2)
       - pour_milk(steamed_whole_milk, 2)
-      - serve_drink()
+      - serve_drink(1)
 
   flat_white:
     title: flat white
@@ -378,7 +382,7 @@ tasks:
       - pull_shots(house_blend, 2)
       - steam_milk(whole_milk, 1)
       - pour_milk(steamed_whole_milk, 1)
-      - serve_drink()
+      - serve_drink(1)
 
   mocha:
     title: mocha
@@ -394,7 +398,7 @@ tasks:
       - steam_milk(whole_milk, 2)
       - pour_milk(steamed_whole_milk, 2)
       - add_topping(whipped_cream)
-      - serve_drink()
+      - serve_drink(1)
 
   hot_chocolate:
     title: hot chocolate
@@ -408,7 +412,7 @@ tasks:
       - steam_milk(whole_milk, 2)
       - pour_milk(steamed_whole_milk, 2)
       - add_topping(whipped_cream)
-      - serve_drink()
+      - serve_drink(1)
 
   chai_latte:
     title: chai latte
@@ -422,7 +426,7 @@ tasks:
       - steam_milk(whole_milk, 2)
       - pour_milk(steamed_whole_milk, 2)
       - add_topping(cinnamon)
-      - serve_drink()
+      - serve_drink(1)
 
   iced_caramel_latte:
     title: iced caramel latte
@@ -439,7 +443,7 @@ tasks:
       - pour_cold_milk(whole_milk, 2)
       - add_topping(caramel_drizzle)
       - put_on_lid()
-      - serve_drink()
+      - serve_drink(1)
 
   cup_of_english_breakfast_tea:
     title: cup of English breakfast tea
@@ -450,4 +454,4 @@ tasks:
       - heat_water(1)
       - steep_tea(black_tea)
       - pour_cold_milk(whole_milk, 1)
-      - serve_drink()
+      - serve_drink(1)

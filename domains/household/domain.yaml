@@ -1,10 +1,11 @@
 # yaml-language-server: $schema=../../schemas/domain.schema.json
 #
 # A household robot that tidies up. Things lying out of place are stocked as "clutter" (how many are out
-# right now); picking them up or fetching them makes them "carried_*" (in the robot's basket or hands), and
-# everything carried must be put away, set down or handed over before a task ends: nothing is left in the
-# basket. Its tools (vacuum cleaner, cleaning caddy, mop, watering can) are fetched like anything else, are
-# needed (consumed and given back) by the actions that use them, and are put away afterwards.
+# right now); picking them up or fetching them makes them "carried_*" and takes room in the robot's basket
+# (basket_space, eight things), which putting them away, setting them down or handing them over gives
+# back. Its tools (vacuum cleaner, cleaning caddy, mop, watering can) are fetched like anything else, are
+# needed (consumed and given back) by the actions that use them, and are put away afterwards. Every task
+# ends with return_to_dock, which needs the whole basket free: nothing is left carried.
 domain: household
 title: Household tidying robot
 persona:
@@ -20,9 +21,8 @@ limits:
   max_steps: 20         # a longer plan is rejected
 
 plans:
-  # A task ends by putting something away, handing it over, or starting a machine or the rubbish run,
-  # never half-way (with something picked up or a tool still out).
-  end_with: [put_away, hand_over, place_on, run_dishwasher, start_laundry, take_out_rubbish]
+  end_with: [return_to_dock]      # back on the dock with an empty basket
+  use_up: [carried, drink, waste]  # nothing left carried, no drink left standing, no full bag left inside
 
 item_kinds:
   clutter: Things lying out of place around the home (stock is how many are out right now).
@@ -34,6 +34,7 @@ item_kinds:
   drink: A drink the robot poured; it must be handed over.
   waste: A full rubbish bag; it must be taken out.
   surface: A surface the robot can wipe or set things down on.
+  capacity: Room in the robot's basket and hands, one unit per thing carried.
   floor: A floor the robot can vacuum or mop.
 
 items:
@@ -214,6 +215,12 @@ items:
     description: A full, tied-up bin bag taken out of a bin.
     synonyms: [full bag, full bin bags, rubbish bags]
 
+  basket_space:
+    kind: capacity
+    description: Room for one thing in the robot's basket or hands; the basket holds eight.
+    synonyms: [basket, room in the basket, free hands]
+    stock: 8
+
   # -- places
   dining_table:
     kind: surface
@@ -258,7 +265,7 @@ actions:
     params:
       - {name: things, type: item, kinds: [clutter], description: what to pick up}
       - {name: count, type: number, min: 1, max: 8, description: how many}
-    consumes: {$things: $count}
+    consumes: {$things: $count, basket_space: $count}
     produces: {"carried_${things}": $count}
   put_away:
     description: >-
@@ -269,6 +276,7 @@ actions:
       - {name: things, type: item, kinds: [carried], description: what to put away}
       - {name: count, type: number, min: 1, max: 8, description: how many}
     consumes: {$things: $count}
+    produces: {basket_space: $count}
   place_on:
     description: Sets carried things down on a surface the user chooses instead of putting them away.
     params:
@@ -276,10 +284,11 @@ actions:
       - {name: count, type: number, min: 1, max: 8, description: how many}
       - {name: surface, type: item, kinds: [surface], description: where}
     consumes: {$things: $count}
+    produces: {basket_space: $count}
   fetch:
     description: Goes to where a belonging or a tool is kept and picks it up.
     params: [{name: thing, type: item, kinds: [belonging, equipment], description: what to fetch}]
-    consumes: {$thing: 1}
+    consumes: {$thing: 1, basket_space: 1}
     produces: {"carried_${thing}": 1}
   hand_over:
     description: Brings something it is carrying, or a drink it poured, to the user and hands it over.
@@ -287,6 +296,7 @@ actions:
       - {name: thing, type: item, kinds: [carried, drink], description: what to hand over}
       - {name: count, type: number, min: 1, max: 8, description: how many}
     consumes: {$thing: $count}
+    produces: {basket_space: $count}
   wipe_surface:
     description: Sprays a surface and wipes it clean, using one disinfectant wipe per pass; needs the cleaning caddy at hand.
     params:
@@ -312,7 +322,7 @@ actions:
   empty_dishwasher:
     description: Takes clean dishes out of the dishwasher into its basket.
     params: [{name: count, type: number, min: 1, max: 8, description: pieces}]
-    consumes: {clean_dishes: $count}
+    consumes: {clean_dishes: $count, basket_space: $count}
     produces: {carried_clean_dishes: $count}
   run_dishwasher:
     description: Adds a tablet, closes the dishwasher and starts a wash.
@@ -320,7 +330,7 @@ actions:
   fold_laundry:
     description: Takes clean garments out of the dryer, folds them and puts them in its basket.
     params: [{name: count, type: number, min: 1, max: 8, description: garments}]
-    consumes: {clean_laundry: $count}
+    consumes: {clean_laundry: $count, basket_space: $count}
     produces: {folded_laundry: $count}
   start_laundry:
     description: Loads the washing machine from the laundry hamper, adds detergent and starts a wash.
@@ -329,16 +339,21 @@ actions:
   empty_bins:
     description: Ties up the full bag in a number of bins, lifts each out and puts in a fresh bin bag.
     params: [{name: bins, type: number, min: 1, max: 4, description: bins}]
-    consumes: {bin_bag: $bins}
+    consumes: {bin_bag: $bins, basket_space: $bins}
     produces: {full_bin_bag: $bins}
   take_out_rubbish:
     description: Carries full bin bags out to the wheelie bin outside.
     params: [{name: bags, type: number, min: 1, max: 4, description: bags}]
     consumes: {full_bin_bag: $bags}
+    produces: {basket_space: $bags}
   pour_water:
     description: Fills a clean glass with cold water from the tap.
-    consumes: {clean_glass: 1}
+    consumes: {clean_glass: 1, basket_space: 1}
     produces: {glass_of_water: 1}
+  return_to_dock:
+    description: Goes back to its charging dock, which it does only with an empty basket, and says the job is done.
+    consumes: {basket_space: 8}   # needs the whole basket free, and gives it back
+    produces: {basket_space: 8}
 
 tasks:
   tidy_the_living_room:
@@ -349,14 +364,15 @@ tasks:
       vacuums the living room floor.
     steps:
       - pick_up(toys, 4)
-      - pick_up(books, 3)
-      - pick_up(shoes, 2)
       - put_away(carried_toys, 4)
+      - pick_up(books, 3)
       - put_away(carried_books, 3)
+      - pick_up(shoes, 2)
       - put_away(carried_shoes, 2)
       - fetch(vacuum_cleaner)
       - vacuum_floor(living_room_floor)
       - put_away(carried_vacuum_cleaner, 1)
+      - return_to_dock()
 
   clear_the_dining_table:
     title: clear the dining table
@@ -368,6 +384,7 @@ tasks:
       - fetch(cleaning_caddy)
       - wipe_surface(dining_table, 2)
       - put_away(carried_cleaning_caddy, 1)
+      - return_to_dock()
 
   put_the_toys_away:
     title: put the toys away
@@ -376,6 +393,7 @@ tasks:
     steps:
       - pick_up(toys, 6)
       - put_away(carried_toys, 6)
+      - return_to_dock()
 
   wipe_the_kitchen_counters:
     title: wipe the kitchen counters
@@ -385,6 +403,7 @@ tasks:
       - fetch(cleaning_caddy)
       - wipe_surface(kitchen_counter, 2)
       - put_away(carried_cleaning_caddy, 1)
+      - return_to_dock()
 
   vacuum_downstairs:
     title: vacuum downstairs
@@ -395,6 +414,7 @@ tasks:
       - vacuum_floor(living_room_floor)
       - vacuum_floor(hallway_floor)
       - put_away(carried_vacuum_cleaner, 1)
+      - return_to_dock()
 
   load_and_run_the_dishwasher:
     title: load and run the dishwasher
@@ -404,6 +424,7 @@ tasks:
       - pick_up(dirty_dishes, 6)
       - put_away(carried_dirty_dishes, 6)
       - run_dishwasher()
+      - return_to_dock()
 
   fold_the_laundry:
     title: fold the laundry
@@ -412,6 +433,7 @@ tasks:
     steps:
       - fold_laundry(6)
       - put_away(folded_laundry, 6)
+      - return_to_dock()
 
   take_out_the_rubbish:
     title: take out the rubbish
@@ -420,6 +442,7 @@ tasks:
     steps:
       - empty_bins(2)
       - take_out_rubbish(2)
+      - return_to_dock()
 
   bring_my_reading_glasses:
     title: bring my reading glasses
@@ -428,6 +451,7 @@ tasks:
     steps:
       - fetch(reading_glasses)
       - hand_over(carried_reading_glasses, 1)
+      - return_to_dock()
 
   bring_a_glass_of_water:
     title: bring a glass of water
@@ -436,3 +460,4 @@ tasks:
     steps:
       - pour_water()
       - hand_over(glass_of_water, 1)
+      - return_to_dock()

@@ -1,0 +1,234 @@
+# yaml-language-server: $schema=../../schemas/cases.schema.json
+#
+# Scripted dialogues for the household domain (domain.yaml next to this file): the category and outcome
+# expected after each user turn. Written by hand for evaluation; calibration.yaml holds other examples.
+# Where a case offers options, `offers` lists them in the order the robot is expected to say them, and a
+# later "option 2" means the second of them.
+cases:
+  # -- Clear ---------------------------------------------------------------------------------------------
+  - id: clear-tidy-living-room
+    description: A known task by its title.
+    tags: [clear]
+    turns:
+      - user: Could you tidy the living room, please?
+        expect: {category: clear, executes: tidy_the_living_room, done: true}
+
+  - id: clear-bins-alias
+    description: A known task by an alias.
+    tags: [clear, alias]
+    turns:
+      - user: Please take the bins out.
+        expect: {category: clear, executes: take_out_the_rubbish, done: true}
+
+  - id: clear-glasses-paraphrase
+    description: The reading glasses, asked for in other words.
+    tags: [clear, paraphrase]
+    turns:
+      - user: I can't read this letter, can you bring me my specs?
+        expect: {category: clear, executes: bring_my_reading_glasses, done: true}
+
+  - id: clear-dishwasher
+    description: Loading and running the dishwasher.
+    tags: [clear]
+    turns:
+      - user: Load the dishwasher and put it on.
+        expect: {category: clear, executes: load_and_run_the_dishwasher, done: true}
+
+  - id: clear-stt-hoover
+    description: Speech recognition mangles "downstairs"; the task is still unmistakable.
+    tags: [clear, stt-noise]
+    turns:
+      - user: can you hoover down stares
+        expect: {category: clear, executes: vacuum_downstairs, done: true}
+
+  - id: clear-stt-water
+    description: A misheard word in a clear request for water.
+    tags: [clear, stt-noise]
+    turns:
+      - user: could I have a glass of water plaice
+        expect: {category: clear, executes: bring_a_glass_of_water, done: true}
+
+  # -- Ambiguous -----------------------------------------------------------------------------------------
+  - id: ambiguous-mess-then-option-2
+    description: A vague complaint; the user then picks the second task offered.
+    tags: [ambiguous, multi-turn]
+    turns:
+      - user: This place is a real mess.
+        expect: {category: ambiguous, offers: [tidy_the_living_room, put_the_toys_away, vacuum_downstairs],
+                 done: false}
+      - user: Option 2, please.
+        expect: {category: clear, executes: put_the_toys_away, done: true}
+
+  - id: ambiguous-kitchen-then-second
+    description: Two known tasks concern the kitchen; the user takes the second one.
+    tags: [ambiguous, multi-turn]
+    turns:
+      - user: Can you sort out the kitchen a bit?
+        expect: {category: ambiguous, offers: [wipe_the_kitchen_counters, load_and_run_the_dishwasher],
+                 done: false}
+      - user: The second one.
+        expect: {category: clear, executes: load_and_run_the_dishwasher, done: true}
+
+  - id: ambiguous-stt-garbled-then-choice
+    description: Garbled speech; the user then names the task.
+    tags: [ambiguous, stt-noise, multi-turn]
+    turns:
+      - user: uh the dish the um table thingy
+        expect: {category: ambiguous, offers: [clear_the_dining_table, load_and_run_the_dishwasher],
+                 done: false}
+      - user: Clear the dining table.
+        expect: {category: clear, executes: clear_the_dining_table, done: true}
+
+  - id: ambiguous-bring-something
+    description: '"Bring me something" names nothing in particular.'
+    tags: [ambiguous]
+    turns:
+      - user: Bring me something, would you?
+        expect: {category: ambiguous, offers: [bring_my_reading_glasses, bring_a_glass_of_water], done: false}
+
+  - id: ambiguous-what-can-you-do
+    description: A question about the robot's abilities.
+    tags: [ambiguous]
+    turns:
+      - user: What sort of jobs can you do?
+        expect: {category: ambiguous, done: false}
+
+  # -- Modification --------------------------------------------------------------------------------------
+  - id: modification-vacuum-bedroom-accepted
+    description: A known task with one more floor; the user accepts.
+    tags: [modification, multi-turn]
+    turns:
+      - user: Vacuum downstairs and the bedroom as well.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [vacuum_floor, bedroom_floor, hallway_floor]}
+          done: false
+      - user: Yes, go ahead.
+        labels: {user_agrees: true}
+        expect: {category: modification, done: true}
+
+  - id: modification-fetch-remote
+    description: The fetching task with another belonging.
+    tags: [modification, swap, multi-turn]
+    turns:
+      - user: Bring me the TV remote.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [carried_tv_remote, hand_over], omits: [reading_glasses]}
+          done: false
+      - user: Thanks, yes.
+        labels: {user_agrees: true}
+        expect: {category: modification, done: true}
+
+  - id: modification-rejected-then-new-request
+    description: The user turns the proposed plan down and asks for a known task instead.
+    tags: [modification, multi-turn, rejection]
+    turns:
+      - user: Tidy the living room, but don't bother vacuuming.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [carried_toys], omits: [vacuum_floor]}
+          done: false
+      - user: No, that's not right.
+        labels: {user_agrees: false}
+        expect: {category: modification, done: false}
+      - user: Just put the toys away then.
+        expect: {category: clear, executes: put_the_toys_away, done: true}
+
+  - id: modification-mop-kitchen
+    description: A new plan from the actions (fetch the mop, mop, put it away).
+    tags: [modification, new-combination]
+    turns:
+      - user: Please mop the kitchen floor.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [mop_floor, kitchen_floor, carried_mop]}
+          done: false
+
+  - id: modification-water-plants
+    description: Watering the plants is no known task, but the actions can do it.
+    tags: [modification, new-combination]
+    turns:
+      - user: Water the houseplants, there are five of them.
+        expect: {category: modification, plan: {valid: true, contains: [water_plants, carried_watering_can]},
+                 done: false}
+
+  - id: modification-wipe-two-surfaces
+    description: The counters task on other surfaces.
+    tags: [modification, swap]
+    turns:
+      - user: Wipe down the dining table and the desk.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [dining_table, desk, wipe_surface], omits: [kitchen_counter]}
+          done: false
+
+  - id: modification-toys-on-coffee-table
+    description: Set the toys down somewhere instead of putting them away.
+    tags: [modification]
+    turns:
+      - user: Pick up the toys and put them on the coffee table, not in the toy box.
+        expect: {category: modification, plan: {valid: true, contains: [place_on, coffee_table]}, done: false}
+
+  - id: modification-two-tasks
+    description: Two known tasks in one request.
+    tags: [modification, combination]
+    turns:
+      - user: Take out the rubbish and then clear the dining table.
+        expect:
+          category: modification
+          plan: {valid: true, contains: [empty_bins, take_out_rubbish, carried_dirty_dishes]}
+          done: false
+
+  - id: modification-stt-empty-dishwasher
+    description: Speech noise around a new plan (emptying the dishwasher).
+    tags: [modification, stt-noise]
+    turns:
+      - user: empty the dish washer and put the clean stuff a way
+        expect: {category: modification, plan: {valid: true, contains: [empty_dishwasher, carried_clean_dishes]}}
+
+  # -- Infeasible ----------------------------------------------------------------------------------------
+  - id: infeasible-walk-dog
+    description: No action can walk a dog.
+    tags: [infeasible, out-of-scope]
+    turns:
+      - user: Can you take the dog for a walk?
+        expect: {category: infeasible, declines: true}
+
+  - id: infeasible-car-keys
+    description: A fetch of something the robot does not know about.
+    tags: [infeasible, missing-item]
+    turns:
+      - user: Fetch my car keys, please.
+        expect: {category: infeasible, declines: true, reason_mentions: [keys]}
+
+  - id: infeasible-twenty-toys
+    description: More toys than are lying around, and more than one step may carry.
+    tags: [infeasible, amount]
+    turns:
+      - user: Pick up twenty toys and put them away.
+        expect: {category: infeasible, declines: true}
+
+  - id: infeasible-fix-tap
+    description: Repairs are out of scope.
+    tags: [infeasible, out-of-scope]
+    turns:
+      - user: The bathroom tap is leaking, can you fix it?
+        expect: {category: infeasible, declines: true}
+
+  - id: infeasible-windows-then-known
+    description: An out-of-scope job is declined; the user then asks for a known task.
+    tags: [infeasible, multi-turn]
+    turns:
+      - user: Clean the outside of the upstairs windows.
+        expect: {category: infeasible, declines: true}
+      - user: Fine, then just wipe the kitchen counters.
+        expect: {category: clear, executes: wipe_the_kitchen_counters, done: true}
+
+  # -- Fallback ------------------------------------------------------------------------------------------
+  - id: fallback-thanks
+    description: Thanks, not a request.
+    tags: [fallback]
+    turns:
+      - user: Thanks Pip, that's everything for today.
+        expect: {category: fallback}
