@@ -132,19 +132,19 @@ def test_infeasible_declines_with_the_reason_from_the_same_call():
 
 
 def test_out_of_capability_is_declined_by_the_fallback():
-    s, _ = session({"*is_ambiguous": "no", "*is_known_task": "no", "*is_capable": "no",
-                    "*decline_out_of_scope": "Sorry, painting walls is outside what I can do."})
+    s, _ = session({"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "yes",
+                    "*is_capable": "no", "*decline_out_of_scope": "Sorry, painting walls is outside what I can do."})
     reply = s.send("paint the walls blue")
     assert reply.category == "infeasible"
     assert reply.text == "Sorry, painting walls is outside what I can do."
-    assert reply.llm_calls == 4
+    assert reply.llm_calls == 5
 
 
 def test_not_a_physical_request_gets_the_fallback_question():
-    s, _ = session({"*is_ambiguous": "no", "*is_known_task": "no", "*is_capable": "yes",
-                    "*is_physical_request": "no", "*ask_what_is_meant": "What would you like me to make?"})
+    s, _ = session({"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "no",
+                    "*ask_what_is_meant": "What would you like me to make?"})
     reply = s.send("what is the weather like?")
-    assert reply.category == "fallback" and reply.llm_calls == 5
+    assert reply.category == "fallback" and reply.llm_calls == 4, "chit-chat is not asked about capability"
 
 
 def test_plan_that_fails_the_check_is_reported_not_proposed():

@@ -63,10 +63,12 @@ root:
     - type: sequence
       name: new plan
       children:
-        - {type: llm_check, name: is capable, prompt: capability, output: capable,
-           yes_means: [clear, modification], no_means: [infeasible, fallback]}
+        # Physical first: chit-chat ("thanks!") must reach the fallback, not be declined as out of scope
+        # (the paper's order, capability first, declines it; found by `bt-action eval --model oracle`).
         - {type: llm_check, name: is physical request, prompt: physical_request,
            yes_means: [clear, modification, infeasible], no_means: [fallback]}
+        - {type: llm_check, name: is capable, prompt: capability, output: capable,
+           yes_means: [clear, modification], no_means: [infeasible]}
         - type: selector
           name: new or known
           children:

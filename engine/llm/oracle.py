@@ -56,7 +56,7 @@ class OracleLLM(Backend):
             return self._letter(messages[-1]["content"])
         if schema is not None:
             return Raw(json.dumps(self._json(schema)))
-        return Raw(self._text(node_type))
+        return Raw(self._text(node_type, messages[-1]["content"]))
 
     def _yes_no(self, node: str, params: dict) -> str:
         expect = self.turn.expect
@@ -69,14 +69,27 @@ class OracleLLM(Backend):
         reason = f" I can't do that because of: {', '.join(expect.reason_mentions)}." if expect.reason_mentions else ""
         return ("yes." if answer else "no.") + reason
 
-    def _expected_titles(self) -> list[str]:
+    def _expected_titles(self, prompt: str = "") -> list[str]:
         e = self.turn.expect
         ids = [e.executes or e.task] if (e.executes or e.task) else list(e.offers or [])
-        return [self.domain.tasks[i].title for i in ids if i in self.domain.tasks]
+        titles = [self.domain.tasks[i].title for i in ids if i in self.domain.tasks]
+        if not titles and e.category == "clear":  # "option 2": the n-th task the robot just offered
+            offered = self._offered(prompt)
+            n = _ordinal(self.turn.user)
+            if n is not None and 0 < n <= len(offered):
+                titles = [offered[n - 1]]
+        return titles
+
+    def _offered(self, prompt: str) -> list[str]:
+        """Task titles in the robot's last message of the conversation shown in the prompt, in order."""
+        robot = [line for line in prompt.splitlines() if line.startswith("Robot:")]
+        last = robot[-1].lower() if robot else ""
+        found = [(last.find(t.title.lower()), t.title) for t in self.domain.tasks.values() if t.title.lower() in last]
+        return [title for _, title in sorted(found)]
 
     def _letter(self, prompt: str) -> Raw:
         options = {title: letter for letter, title in _OPTION.findall(prompt)}
-        wanted = [options[t] for t in self._expected_titles() if t in options] or \
+        wanted = [options[t] for t in self._expected_titles(prompt) if t in options] or \
             [options.get(NONE_TITLE, next(iter(options.values()), "A"))]
         if self.noise and self.rng.random() < self.noise:
             wrong = [letter for letter in options.values() if letter not in wanted]
@@ -84,20 +97,20 @@ class OracleLLM(Backend):
         share = 1.0 / len(wanted)
         return Raw(wanted[0], [{letter: math.log(share) for letter in wanted}])
 
-    def _text(self, node_type: str) -> str:
+    def _text(self, node_type: str, prompt: str) -> str:
         e = self.turn.expect
-        titles = self._expected_titles()
+        titles = self._expected_titles(prompt)
         if node_type == "single_prompt":
-            return self._baseline()
+            return self._baseline(prompt)
         if e.category == "ambiguous" and titles:
             return "Would you like " + " or ".join(titles) + "?"
         if e.reason_mentions:
             return "Sorry, I can't do that because of: " + ", ".join(e.reason_mentions) + "."
         return "Here is what I will do. Does that sound good?"
 
-    def _baseline(self) -> str:
+    def _baseline(self, prompt: str) -> str:
         e = self.turn.expect
-        titles = self._expected_titles()
+        titles = self._expected_titles(prompt)
         if e.category == "clear" and titles:
             return f"I will start the task for: {titles[0]}"
         if e.category == "modification" and e.plan is not None:
@@ -135,3 +148,20 @@ class OracleLLM(Backend):
             edit = self._edit()
             return edit.as_dict() if edit else {"base_task": next(iter(self.domain.tasks))}
         return self._plan()
+
+
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "one": 1, "two": 2, "three": 3,
+             "four": 4, "five": 5}
+
+
+def _ordinal(text: str) -> int | None:
+    """Which offered option a reply picks: "option 2", "the second one", "number 3", "the first 1"."""
+    words = re.findall(r"[a-z]+|\d+", text.lower())
+    for word in words:
+        if word.isdigit():
+            return int(word)
+        if word in ("first", "second", "third", "fourth", "fifth"):
+            return _ORDINALS[word]
+    if "last" in words:
+        return -1
+    return next((_ORDINALS[w] for w in words if w in _ORDINALS), None)
