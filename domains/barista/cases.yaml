@@ -2,8 +2,17 @@
 #
 # Scripted dialogues for the barista domain (domain.yaml next to this file): the category and outcome
 # expected after each user turn. Written by hand for evaluation; calibration.yaml holds other examples.
-# Where a case offers options, `offers` lists them in the order the robot is expected to say them, and a
-# later "option 2" means the second of them.
+#
+# Conventions (the kitchen's)
+#  - A turn the robot settles as a modification proposes a plan and waits: category modification,
+#    done false, and `task` names the known task it changes (for a combination: the first one named).
+#    The user's answer to that proposal carries `labels: {user_agrees: ...}`; accepting executes the
+#    plan (done true), anything else drops it and the robot asks again (done false).
+#  - A decline (infeasible) or a question (ambiguous, fallback) leaves the conversation open: done false.
+#  - `offers` lists only the tasks a good follow-up question must name; choices by position ("option 2",
+#    "the second one") carry no `executes`, since the order of the robot's options is not fixed.
+#  - `plan.contains`/`omits` name actions or items of domain.yaml.
+domain: barista
 cases:
   # -- Clear ---------------------------------------------------------------------------------------------
   - id: clear-flat-white
@@ -56,7 +65,7 @@ cases:
       - user: Something with chocolate, please.
         expect: {category: ambiguous, offers: [mocha, hot_chocolate], done: false}
       - user: Option 2, please.
-        expect: {category: clear, executes: hot_chocolate, done: true}
+        expect: {category: clear, done: true}
 
   - id: ambiguous-recommendation-then-second
     description: A request for a suggestion; the user takes the second suggestion.
@@ -65,7 +74,7 @@ cases:
       - user: It's freezing outside, what would you recommend that's warm and sweet?
         expect: {category: ambiguous, offers: [hot_chocolate, chai_latte, mocha], done: false}
       - user: The second one sounds lovely.
-        expect: {category: clear, executes: chai_latte, done: true}
+        expect: {category: clear, done: true}
 
   - id: ambiguous-just-a-coffee
     description: '"A coffee" fits several known drinks; the robot must ask which.'
@@ -98,6 +107,7 @@ cases:
       - user: A latte with oat milk, please.
         expect:
           category: modification
+          task: caffe_latte
           plan: {valid: true, contains: [steam_milk, oat_milk, steamed_oat_milk], omits: [whole_milk]}
           done: false
       - user: Yes please, go ahead.
@@ -111,6 +121,7 @@ cases:
       - user: Could I have a large cappuccino?
         expect:
           category: modification
+          task: cappuccino
           plan: {valid: true, contains: [large_cup, spoon_foam], omits: [medium_cup]}
           done: false
       - user: Perfect.
@@ -124,6 +135,7 @@ cases:
       - user: A decaf americano, please.
         expect:
           category: modification
+          task: americano
           plan: {valid: true, contains: [decaf, pour_hot_water], omits: [house_blend]}
           done: false
 
@@ -134,6 +146,7 @@ cases:
       - user: A vanilla latte with almond milk, please.
         expect:
           category: modification
+          task: caffe_latte
           plan: {valid: true, contains: [vanilla_syrup, steamed_almond_milk]}
           done: false
       - user: No, actually, I don't want that.
@@ -149,6 +162,7 @@ cases:
       - user: Hot chocolate, but marshmallows instead of the cream.
         expect:
           category: modification
+          task: hot_chocolate
           plan: {valid: true, contains: [marshmallows], omits: [whipped_cream]}
           done: false
 
@@ -159,6 +173,7 @@ cases:
       - user: A cappuccino and a cup of tea, please.
         expect:
           category: modification
+          task: cappuccino
           plan: {valid: true, contains: [spoon_foam, steep_tea, black_tea]}
           done: false
 
@@ -167,14 +182,22 @@ cases:
     tags: [modification]
     turns:
       - user: A flat white to take away.
-        expect: {category: modification, plan: {valid: true, contains: [put_on_lid, small_cup]}, done: false}
+        expect:
+          category: modification
+          task: flat_white
+          plan: {valid: true, contains: [put_on_lid, small_cup]}
+          done: false
 
   - id: modification-stt-chai-soy
     description: Speech noise around a change of milk.
     tags: [modification, stt-noise]
     turns:
       - user: chai latte with soya milk pleats
-        expect: {category: modification, plan: {valid: true, contains: [steamed_soy_milk], omits: [whole_milk]}}
+        expect:
+          category: modification
+          task: chai_latte
+          plan: {valid: true, contains: [steamed_soy_milk], omits: [whole_milk]}
+          done: false
 
   # -- Infeasible ----------------------------------------------------------------------------------------
   - id: infeasible-matcha
@@ -182,35 +205,35 @@ cases:
     tags: [infeasible, missing-item]
     turns:
       - user: Can I get a matcha latte?
-        expect: {category: infeasible, declines: true, reason_mentions: [matcha]}
+        expect: {category: infeasible, declines: true, reason_mentions: [matcha], done: false}
 
   - id: infeasible-goat-milk
     description: A known drink with a milk the café does not have.
     tags: [infeasible, missing-item]
     turns:
       - user: A cappuccino with goat's milk, please.
-        expect: {category: infeasible, declines: true, reason_mentions: [goat]}
+        expect: {category: infeasible, task: cappuccino, declines: true, reason_mentions: [goat], done: false}
 
   - id: infeasible-eight-shots
     description: More shots than any step can pull (at most 4).
     tags: [infeasible, amount]
     turns:
       - user: An americano with eight shots of espresso in it.
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, task: americano, declines: true, done: false}
 
   - id: infeasible-food
     description: The barista makes drinks only.
     tags: [infeasible, out-of-scope]
     turns:
       - user: Could you warm up a croissant for me?
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, declines: true, done: false}
 
   - id: infeasible-cocktail-then-known
     description: An alcoholic drink is declined; the user then orders a known drink.
     tags: [infeasible, multi-turn]
     turns:
       - user: I'll have an espresso martini.
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, declines: true, done: false}
       - user: Oh well, just an espresso then.
         expect: {category: clear, executes: espresso, done: true}
 
@@ -220,4 +243,4 @@ cases:
     tags: [fallback]
     turns:
       - user: What time does the café close today?
-        expect: {category: fallback}
+        expect: {category: fallback, done: false}

@@ -20,7 +20,7 @@ limits:
 
 plans:
   end_with: [serve_drink]                  # an order is finished when its drinks are on the counter
-  use_up: [prepared, steamed_milk, drink]  # grounds, hot water and steamed milk go into a drink; all are served
+  use_up: [prepared, steamed_milk, drink]  # everything made goes into a drink; every drink is served
 
 item_kinds:
   cup: A clean cup from the stack, by size; every drink is made in one.
@@ -214,7 +214,9 @@ items:
 
 actions:
   take_cup:
-    description: Takes a clean cup of the given size from the stack and puts it under the machine; the drink is made in it.
+    description: >-
+      Takes a clean cup of the given size from the stack and puts it under the machine; the drink is made in
+      it.
     params: [{name: cup, type: item, kinds: [cup], description: the cup size}]
     consumes: {$cup: 1}
     produces: {drink: 1}
@@ -262,12 +264,14 @@ actions:
     consumes: {$milk: $portions, drink: 1}
     produces: {drink: 1}
   spoon_foam:
-    description: Spoons a thick layer of foam from a portion of steamed milk onto the drink (for a cappuccino).
+    description: >-
+      Spoons a thick layer of foam from a portion of steamed milk onto the drink (for a cappuccino).
     params: [{name: milk, type: item, kinds: [steamed_milk], description: which steamed milk}]
     consumes: {$milk: 1, drink: 1}
     produces: {drink: 1}
   pour_cold_milk:
-    description: Pours portions of cold milk into the drink (for iced drinks, or a splash in tea or an americano).
+    description: >-
+      Pours portions of cold milk into the drink (for iced drinks, or a splash in tea or an americano).
     params:
       - {name: milk, type: item, kinds: [milk], description: which milk}
       - {name: portions, type: number, min: 1, max: 3, description: portions}
@@ -335,7 +339,9 @@ tasks:
   americano:
     title: americano
     aliases: [caffe americano, long black, black coffee, an americano]
-    description: Pulls a double shot of the house blend into a medium cup and tops it up with two portions of hot water.
+    description: >-
+      Pulls a double shot of the house blend into a medium cup and tops it up with two portions of hot
+      water.
     steps:
       - take_cup(medium_cup)
       - grind_beans(house_blend, 2)
@@ -448,7 +454,8 @@ tasks:
   cup_of_english_breakfast_tea:
     title: cup of English breakfast tea
     aliases: [cup of tea, a cup of tea, english breakfast, pot of tea, tea with milk]
-    description: Steeps an English breakfast tea bag in a medium cup of hot water and adds a splash of cold whole milk.
+    description: >-
+      Steeps an English breakfast tea bag in a medium cup of hot water and adds a splash of cold whole milk.
     steps:
       - take_cup(medium_cup)
       - heat_water(1)

@@ -72,7 +72,8 @@ examples:
   - id: clear-012
     history:
       - user: I've got guests coming over.
-      - robot: I could tidy the living room, clear the dining table or vacuum downstairs. Which would you like?
+      - robot: >-
+          I could tidy the living room, clear the dining table or vacuum downstairs. Which would you like?
     user: The last one.
     category: clear
     task: vacuum_downstairs

@@ -2,8 +2,17 @@
 #
 # Scripted dialogues for the household domain (domain.yaml next to this file): the category and outcome
 # expected after each user turn. Written by hand for evaluation; calibration.yaml holds other examples.
-# Where a case offers options, `offers` lists them in the order the robot is expected to say them, and a
-# later "option 2" means the second of them.
+#
+# Conventions (the kitchen's)
+#  - A turn the robot settles as a modification proposes a plan and waits: category modification,
+#    done false, and `task` names the known task it changes (for a combination: the first one named).
+#    The user's answer to that proposal carries `labels: {user_agrees: ...}`; accepting executes the
+#    plan (done true), anything else drops it and the robot asks again (done false).
+#  - A decline (infeasible) or a question (ambiguous, fallback) leaves the conversation open: done false.
+#  - `offers` lists only the tasks a good follow-up question must name; choices by position ("option 2",
+#    "the second one") carry no `executes`, since the order of the robot's options is not fixed.
+#  - `plan.contains`/`omits` name actions or items of domain.yaml.
+domain: household
 cases:
   # -- Clear ---------------------------------------------------------------------------------------------
   - id: clear-tidy-living-room
@@ -57,7 +66,7 @@ cases:
         expect: {category: ambiguous, offers: [tidy_the_living_room, put_the_toys_away, vacuum_downstairs],
                  done: false}
       - user: Option 2, please.
-        expect: {category: clear, executes: put_the_toys_away, done: true}
+        expect: {category: clear, done: true}
 
   - id: ambiguous-kitchen-then-second
     description: Two known tasks concern the kitchen; the user takes the second one.
@@ -67,7 +76,7 @@ cases:
         expect: {category: ambiguous, offers: [wipe_the_kitchen_counters, load_and_run_the_dishwasher],
                  done: false}
       - user: The second one.
-        expect: {category: clear, executes: load_and_run_the_dishwasher, done: true}
+        expect: {category: clear, done: true}
 
   - id: ambiguous-stt-garbled-then-choice
     description: Garbled speech; the user then names the task.
@@ -101,6 +110,7 @@ cases:
       - user: Vacuum downstairs and the bedroom as well.
         expect:
           category: modification
+          task: vacuum_downstairs
           plan: {valid: true, contains: [vacuum_floor, bedroom_floor, hallway_floor]}
           done: false
       - user: Yes, go ahead.
@@ -114,6 +124,7 @@ cases:
       - user: Bring me the TV remote.
         expect:
           category: modification
+          task: bring_my_reading_glasses
           plan: {valid: true, contains: [carried_tv_remote, hand_over], omits: [reading_glasses]}
           done: false
       - user: Thanks, yes.
@@ -127,6 +138,7 @@ cases:
       - user: Tidy the living room, but don't bother vacuuming.
         expect:
           category: modification
+          task: tidy_the_living_room
           plan: {valid: true, contains: [carried_toys], omits: [vacuum_floor]}
           done: false
       - user: No, that's not right.
@@ -136,17 +148,18 @@ cases:
         expect: {category: clear, executes: put_the_toys_away, done: true}
 
   - id: modification-mop-kitchen
-    description: A new plan from the actions (fetch the mop, mop, put it away).
+    description: The floor task with the mop instead of the vacuum cleaner, on another floor.
     tags: [modification, new-combination]
     turns:
       - user: Please mop the kitchen floor.
         expect:
           category: modification
-          plan: {valid: true, contains: [mop_floor, kitchen_floor, carried_mop]}
+          task: vacuum_downstairs
+          plan: {valid: true, contains: [mop_floor, kitchen_floor, carried_mop], omits: [vacuum_floor]}
           done: false
 
   - id: modification-water-plants
-    description: Watering the plants is no known task, but the actions can do it.
+    description: Watering the plants changes no known task; it is a new plan from the actions (no `task`).
     tags: [modification, new-combination]
     turns:
       - user: Water the houseplants, there are five of them.
@@ -160,6 +173,7 @@ cases:
       - user: Wipe down the dining table and the desk.
         expect:
           category: modification
+          task: wipe_the_kitchen_counters
           plan: {valid: true, contains: [dining_table, desk, wipe_surface], omits: [kitchen_counter]}
           done: false
 
@@ -168,7 +182,11 @@ cases:
     tags: [modification]
     turns:
       - user: Pick up the toys and put them on the coffee table, not in the toy box.
-        expect: {category: modification, plan: {valid: true, contains: [place_on, coffee_table]}, done: false}
+        expect:
+          category: modification
+          task: put_the_toys_away
+          plan: {valid: true, contains: [place_on, coffee_table]}
+          done: false
 
   - id: modification-two-tasks
     description: Two known tasks in one request.
@@ -177,15 +195,20 @@ cases:
       - user: Take out the rubbish and then clear the dining table.
         expect:
           category: modification
+          task: take_out_the_rubbish
           plan: {valid: true, contains: [empty_bins, take_out_rubbish, carried_dirty_dishes]}
           done: false
 
   - id: modification-stt-empty-dishwasher
-    description: Speech noise around a new plan (emptying the dishwasher).
+    description: Speech noise around emptying the dishwasher instead of loading it.
     tags: [modification, stt-noise]
     turns:
       - user: empty the dish washer and put the clean stuff a way
-        expect: {category: modification, plan: {valid: true, contains: [empty_dishwasher, carried_clean_dishes]}}
+        expect:
+          category: modification
+          task: load_and_run_the_dishwasher
+          plan: {valid: true, contains: [empty_dishwasher, carried_clean_dishes], omits: [run_dishwasher]}
+          done: false
 
   # -- Infeasible ----------------------------------------------------------------------------------------
   - id: infeasible-walk-dog
@@ -193,35 +216,35 @@ cases:
     tags: [infeasible, out-of-scope]
     turns:
       - user: Can you take the dog for a walk?
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, declines: true, done: false}
 
   - id: infeasible-car-keys
     description: A fetch of something the robot does not know about.
     tags: [infeasible, missing-item]
     turns:
       - user: Fetch my car keys, please.
-        expect: {category: infeasible, declines: true, reason_mentions: [keys]}
+        expect: {category: infeasible, declines: true, reason_mentions: [keys], done: false}
 
   - id: infeasible-twenty-toys
     description: More toys than are lying around, and more than one step may carry.
     tags: [infeasible, amount]
     turns:
       - user: Pick up twenty toys and put them away.
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, task: put_the_toys_away, declines: true, done: false}
 
   - id: infeasible-fix-tap
     description: Repairs are out of scope.
     tags: [infeasible, out-of-scope]
     turns:
       - user: The bathroom tap is leaking, can you fix it?
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, declines: true, done: false}
 
   - id: infeasible-windows-then-known
     description: An out-of-scope job is declined; the user then asks for a known task.
     tags: [infeasible, multi-turn]
     turns:
       - user: Clean the outside of the upstairs windows.
-        expect: {category: infeasible, declines: true}
+        expect: {category: infeasible, declines: true, done: false}
       - user: Fine, then just wipe the kitchen counters.
         expect: {category: clear, executes: wipe_the_kitchen_counters, done: true}
 
@@ -231,4 +254,4 @@ cases:
     tags: [fallback]
     turns:
       - user: Thanks Pip, that's everything for today.
-        expect: {category: fallback}
+        expect: {category: fallback, done: false}

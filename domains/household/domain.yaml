@@ -298,7 +298,9 @@ actions:
     consumes: {$thing: $count}
     produces: {basket_space: $count}
   wipe_surface:
-    description: Sprays a surface and wipes it clean, using one disinfectant wipe per pass; needs the cleaning caddy at hand.
+    description: >-
+      Sprays a surface and wipes it clean, using one disinfectant wipe per pass; needs the cleaning caddy at
+      hand.
     params:
       - {name: surface, type: item, kinds: [surface], description: what to wipe}
       - {name: passes, type: number, min: 1, max: 3, description: passes}
@@ -351,7 +353,8 @@ actions:
     consumes: {clean_glass: 1, basket_space: 1}
     produces: {glass_of_water: 1}
   return_to_dock:
-    description: Goes back to its charging dock, which it does only with an empty basket, and says the job is done.
+    description: >-
+      Goes back to its charging dock, which it does only with an empty basket, and says the job is done.
     consumes: {basket_space: 8}   # needs the whole basket free, and gives it back
     produces: {basket_space: 8}
 
@@ -398,7 +401,8 @@ tasks:
   wipe_the_kitchen_counters:
     title: wipe the kitchen counters
     aliases: [wipe the counters, clean the worktops, wipe down the kitchen, clean the counters]
-    description: Fetches the cleaning caddy, sprays and wipes the kitchen counters twice over and puts the caddy away.
+    description: >-
+      Fetches the cleaning caddy, sprays and wipes the kitchen counters twice over and puts the caddy away.
     steps:
       - fetch(cleaning_caddy)
       - wipe_surface(kitchen_counter, 2)
