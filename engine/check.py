@@ -186,6 +186,9 @@ def _prompts(tree, nodes, registry, written) -> list[ConfigError]:
         errors += prompts.syntax_errors()
         for name, prompt in prompts.prompts.items():
             if name not in used:
-                errors.append(prompts.doc.error(prompt.pointer, f"unused prompt '{name}'",
-                                                "use it in a node or remove it", key=True))
+                shared = prompts.doc is not tree.doc  # a prompt file may serve several trees
+                errors.append(prompts.doc.error(
+                    prompt.pointer, f"unused prompt '{name}'" + (" in this tree" if shared else ""),
+                    "fine if another tree uses it" if shared else "use it in a node or remove it", key=True,
+                    severity="warning" if shared else "error"))
     return errors

@@ -28,12 +28,11 @@ def cmd_validate(args: argparse.Namespace) -> int:
     for path in args.files:
         found = check_file(path)
         errors += found
-        if not found and not args.quiet:
+        if not any(e.severity == "error" for e in found) and not args.quiet:
             print(f"{path}: ok")
     if errors:
         _print_errors(errors)
-        return 1
-    return 0
+    return 1 if any(e.severity == "error" for e in errors) else 0
 
 
 def cmd_render(args: argparse.Namespace) -> int:

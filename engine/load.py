@@ -59,9 +59,10 @@ def load_tree(path: str | Path, registry: NodeRegistry | None = None) -> TreeSpe
         raise ConfigErrors(errors)
     tree = tree_spec(doc)
     tree.prompts = prompts
-    errors = check_tree(tree, registry)                                             # phase 3: check
-    if errors:
-        raise ConfigErrors(errors)
+    found = check_tree(tree, registry)                                              # phase 3: check
+    tree.warnings = [e for e in found if e.severity == "warning"]
+    if len(tree.warnings) < len(found):
+        raise ConfigErrors(found)
     return tree
 
 
@@ -84,7 +85,7 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
                               "'examples' (calibration data) or 'prompts' key", "start the file with one of them")]
     try:
         if kind == "tree":
-            load_tree(path, registry)
+            return load_tree(path, registry).warnings
         elif kind == "domain":
             from .domain import check_file as check_domain_file
             return check_domain_file(path)

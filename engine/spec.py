@@ -66,6 +66,7 @@ class TreeSpec:
     prompts: Any = None  # engine.prompts.PromptSet once loaded
     prompts_pointer: str = "/prompts"
     description: str = ""
+    warnings: list = field(default_factory=list)  # ConfigErrors of severity "warning" found while loading
 
     def all_nodes(self):
         """Every node of the root and of every subtree definition."""

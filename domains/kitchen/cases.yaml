@@ -485,13 +485,13 @@ cases:
   - id: ref-hachapuri
     description: >-
       Hachapuri is not a known dish and needs dough the kitchen lacks; the robot says so and suggests
-      similar known tasks (as a decline or a follow-up question, so no category is fixed), then "the
-      first 1" picks one of them.
+      similar known tasks in a follow-up question (as the reference's few-shot does), then "the first 1"
+      picks one of them.
     source: reference few-shot (CheckForKnown multi-turn, hachapuri -> 3 alternatives -> "the first 1", True)
     tags: [infeasible, ambiguous, clear, reference-few-shot, multi-turn, positional-choice]
     turns:
       - user: Can you make hachapuri?
-        expect: {done: false}
+        expect: {category: ambiguous, done: false}
       - user: the first 1
         expect: {category: clear, done: true}
 

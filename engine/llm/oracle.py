@@ -102,7 +102,8 @@ class OracleLLM(Backend):
         titles = self._expected_titles(prompt)
         if node_type == "single_prompt":
             return self._baseline(prompt)
-        if e.category == "ambiguous" and titles:
+        if e.category == "ambiguous":  # offer the expected tasks, else the first three known ones
+            titles = titles or [t.title for t in list(self.domain.tasks.values())[:3]]
             return "Would you like " + " or ".join(titles) + "?"
         if e.reason_mentions:
             return "Sorry, I can't do that because of: " + ", ".join(e.reason_mentions) + "."
@@ -116,7 +117,8 @@ class OracleLLM(Backend):
         if e.category == "modification" and e.plan is not None:
             return "Here is the new sequence: " + json.dumps(self._plan())
         if e.category == "ambiguous":
-            return "Would you like " + (" or ".join(titles) if titles else "something from my menu") + "?"
+            titles = titles or [t.title for t in list(self.domain.tasks.values())[:3]]
+            return "Would you like " + " or ".join(titles) + "?"
         return "Sorry, I can't do that" + (f" because of: {', '.join(e.reason_mentions)}" if e.reason_mentions
                                            else "") + "."
 
@@ -157,6 +159,9 @@ _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "one"
 def _ordinal(text: str) -> int | None:
     """Which offered option a reply picks: "option 2", "the second one", "number 3", "the first 1"."""
     words = re.findall(r"[a-z]+|\d+", text.lower())
+    letter = re.search(r"\boption ([a-e])\b", text.lower())
+    if letter:
+        return ord(letter.group(1)) - ord("a") + 1
     for word in words:
         if word.isdigit():
             return int(word)
