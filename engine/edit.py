@@ -15,11 +15,11 @@ class Edit:
 
     Attributes:
         base_task: id of the known task to start from.
-        remove: items to leave out ("without berries", "no bacon", "plain").
-        add: items to add, one unit each unless ``set`` says how many ("add cheese", "with an egg").
-        swap: (old, new) pairs ("swap the bacon for sausage", "beans instead of bacon").
+        remove: items to leave out ("without X", "no X", "plain").
+        add: items to add, one unit each unless ``set`` says how many ("add X", "with an X").
+        swap: (old, new) pairs ("swap X for Y", "Y instead of X").
         scale: item -> factor (2 = double/extra, 0.5 = half); ``"*"`` scales every quantity of the task.
-        set: item -> exact quantity ("three eggs").
+        set: item -> exact quantity ("three X").
     """
 
     base_task: str
@@ -64,7 +64,7 @@ class Edit:
                    {k: int(v) for k, v in value.get("set", {}).items()})
 
     def describe(self) -> str:
-        """In words, for explanations and traces: ``bacon and egg sandwich without bacon, with 2 egg``."""
+        """In words, for explanations and traces: ``<task> without X, with Y instead of Z``."""
         parts = []
         if self.remove:
             parts.append("without " + ", ".join(self.remove))
