@@ -7,6 +7,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
+import yaml
+
 from .domain import Domain, parse_call
 from .simulation import Problem, flow_problems
 
@@ -63,6 +65,23 @@ def parse_plan(value: Any) -> Plan:
     if not isinstance(steps, list):
         raise ValueError("a plan needs a 'sequence' list of steps")
     return Plan([_action_text(v, i) for i, v in enumerate(steps, 1)], str(value.get("title", "")))
+
+
+def read_plan(text: str) -> Plan:
+    """A plan from a file's text: JSON or YAML in any shape ``parse_plan`` takes, or one call per line.
+
+    Raises ``ValueError`` saying what is wrong with it.
+    """
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError:
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise ValueError(f"neither JSON nor YAML: {str(exc).splitlines()[0]}") from None
+    if isinstance(value, str) or value is None:
+        return Plan([line.strip() for line in text.splitlines() if line.strip()])
+    return parse_plan(value)
 
 
 def _action_text(entry: Any, index: int) -> str:

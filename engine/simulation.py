@@ -191,10 +191,11 @@ def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items
         message += f"only {have} {'is' if have == 1 else 'are'} available by then"
     elif stock:
         message += f"all {stock} in stock are used up by then"
+    elif any(_makes(effects, item) for effects in result.effects[:step - 1]):
+        message += "what was made of it is used up by then"
     else:
         message += "none has been made yet"
-    later = next((n for n in range(step + 1, len(texts) + 1)
-                  if (effects := result.effects[n - 1]) and effects[1].get(item)), None)
+    later = next((n for n in range(step + 1, len(texts) + 1) if _makes(result.effects[n - 1], item)), None)
     broken = next((n for n in range(step - 1, 0, -1)
                    if result.effects[n - 1] is None and _may(texts[n - 1], item, "produces", actions, items)),
                   None)
@@ -214,6 +215,10 @@ def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items
     else:
         hint = f"no action makes {item} and none is in stock: remove this step"
     return Problem(step, message, hint)
+
+
+def _makes(effects: tuple[dict[str, int], dict[str, int]] | None, item: str) -> bool:
+    return effects is not None and effects[1].get(item, 0) > effects[0].get(item, 0)
 
 
 def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items) -> Problem:
