@@ -344,7 +344,8 @@ def test_available_and_resolve(tmp_path):
     with pytest.raises(ConfigErrors) as info:
         resolve_domain("kichen")
     assert "unknown domain 'kichen'" in str(info.value)
-    assert "did you mean 'kitchen'?" in str(info.value) and "known domains: kitchen" in str(info.value)
+    assert "did you mean 'kitchen'?" in str(info.value)
+    assert "known domains: barista, household, kitchen;" in str(info.value)
     with pytest.raises(ConfigErrors, match="folder has no domain.yaml"):
         resolve_domain(tmp_path)
 
