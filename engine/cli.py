@@ -106,6 +106,37 @@ def cmd_schema(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_check_plan(args: argparse.Namespace) -> int:
+    from .domain import load_domain
+    from .plan import check_plan, read_plan
+
+    domain = load_domain(args.domain)
+    name = "<stdin>" if args.plan == "-" else args.plan
+    try:
+        text = sys.stdin.read() if args.plan == "-" else Path(args.plan).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise EngineError(f"{name}: cannot read: {exc.strerror or exc}") from None
+    try:
+        report = check_plan(read_plan(text), domain)
+    except ValueError as exc:
+        if args.json:
+            print(json.dumps({"valid": False, "steps": [], "problems": [
+                {"step": 0, "action": None, "message": str(exc), "hint": ""}]}, indent=2))
+        else:
+            print(f"{name}: {exc}")
+        return 1
+    if args.json:
+        print(json.dumps(report.as_dict(), indent=2))
+    elif report.valid:
+        print(f"{name}: valid plan of {len(report.plan.steps)} steps for {domain.name}")
+    else:
+        for problem in report.problems:
+            print(f"{name}: {problem}")
+        count = len(report.problems)
+        print(f"{count} problem{'s' if count != 1 else ''}")
+    return 0 if report.valid else 1
+
+
 def _backend(args: argparse.Namespace):
     """The LLM back end the flags ask for: a model string, optionally recorded to or replayed from a cassette."""
     from .llm.replay import RecordingLLM, ReplayLLM
@@ -405,6 +436,17 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("name", choices=["tree", "prompts", "domain", "cases"])
     p.add_argument("--write", action="store_true", help="write it to schemas/NAME.schema.json")
     p.set_defaults(func=cmd_schema)
+
+    p = sub.add_parser("check-plan", help="check a plan against a domain by simulating it; print problems per step",
+                       description="Check a plan (the paper's JSON {\"sequence\": [{\"step\": \"1\", \"action\": "
+                                   "\"name(args)\"}, ...]}, {\"steps\": [...]}, a list of calls, YAML of these, or "
+                                   "one call per line) against a domain: actions, arguments and bounds, then the "
+                                   "stock step by step and how the plan ends. Exit 1 when it is invalid.")
+    p.add_argument("plan", help="plan file, or - for standard input")
+    p.add_argument("--domain", default="kitchen", help="domain name, folder or file (default: kitchen)")
+    p.add_argument("--json", action="store_true", help="print {valid, steps, problems: [{step, action, "
+                                                       "message, hint}]}")
+    p.set_defaults(func=cmd_check_plan)
 
     p = sub.add_parser("chat", help="talk to the robot (embedded LLM by default, no API key needed)",
                        description="Talk to the robot through a tree. On a terminal: an interactive prompt with "
