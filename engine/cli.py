@@ -91,6 +91,35 @@ def _manifest_json(manifest) -> dict:
                        "description": p.description} for p in manifest.ports]}
 
 
+def cmd_domains(args: argparse.Namespace) -> int:
+    from .domain import find_domains, load_domain
+
+    rows = []
+    for name, found in find_domains().items():
+        row = {"name": name, "title": None, "source": found.source, "path": str(found.path),
+               "actions": None, "items": None, "tasks": None}
+        try:
+            domain = load_domain(found.path)
+        except ConfigErrors as exc:
+            row["errors"] = [str(e) for e in exc.errors]
+        else:
+            row.update(title=domain.title, actions=len(domain.actions), items=len(domain.items),
+                       tasks=len(domain.tasks))
+        rows.append(row)
+    if args.json:
+        print(json.dumps(rows, indent=2, ensure_ascii=False))
+    else:
+        table = [("NAME", "TITLE", "SOURCE", "ACTIONS", "ITEMS", "TASKS", "PATH")]
+        table += [(r["name"], r["title"] or f"(invalid: {len(r['errors'])} errors)", r["source"],
+                   *(str(r[k]) if r[k] is not None else "-" for k in ("actions", "items", "tasks")), r["path"])
+                  for r in rows]
+        widths = [max(map(len, column)) for column in zip(*table)][:-1]  # the path, last, is not padded
+        for row in table:
+            cells = [c.rjust(w) if i in (3, 4, 5) else c.ljust(w) for i, (c, w) in enumerate(zip(row, widths))]
+            print("  ".join([*cells, row[-1]]))
+    return 1 if any("errors" in r for r in rows) else 0
+
+
 def cmd_schema(args: argparse.Namespace) -> int:
     from . import schema
     from .registry import default_registry
@@ -429,6 +458,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("type", nargs="*", help="only these types")
     p.add_argument("--json", action="store_true", help="machine-readable manifests")
     p.set_defaults(func=cmd_nodes)
+
+    p = sub.add_parser("domains", help="list the domains --domain can name, with their sizes",
+                       description="List every domain a name selects: the shipped ones, those in the folders of "
+                                   "$BT_ACTION_DOMAIN_PATH (':'-separated, each holding domain folders) and those of "
+                                   "installed packages (entry points 'bt_action.domains'), with title, source and "
+                                   "counts of actions, items and tasks. Exit 1 when one does not load.")
+    p.add_argument("--json", action="store_true", help="machine-readable list")
+    p.set_defaults(func=cmd_domains)
 
     p = sub.add_parser("schema", help="print a JSON Schema (tree, prompts, domain, cases)",
                        description="Print a shipped JSON Schema. The tree schema is generated from the node "
