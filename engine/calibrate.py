@@ -44,7 +44,7 @@ class Example:
 
 def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Example], Path]:
     """The domain's ``calibration.yaml`` (or ``path``), schema-checked, task ids checked against the domain."""
-    path = path or domain.path.parent / DATA_FILE
+    path = Path(path) if path else domain.path.parent / DATA_FILE
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no calibration data; write labelled examples there "
                                 f"(schema: schemas/calibration.schema.json)")
