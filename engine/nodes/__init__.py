@@ -5,11 +5,12 @@ from __future__ import annotations
 from ..registry import NodeManifest, NodeRegistry
 from . import blackboard, composites, decorators
 from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
+from .grounding import CatalogueGuard, GroundRequest
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
 from .planning import Execute, KnowNo, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
-          Execute)
+          Execute, GroundRequest, CatalogueGuard)
 
 
 def _subtree(spec, children, context):
