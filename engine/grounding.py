@@ -6,16 +6,19 @@ the domain lacks. ``decide(grounding, domain)`` turns that into a decision -- cl
 its :class:`~engine.edit.Edit`), infeasible (with a reason) or ambiguous (with candidates) -- or ``None``
 whenever the parse is unsure, so that the LLM nodes decide instead.
 
-Every content word comes from the domain; only English function words are written here.
+Every content word comes from the domain; only grammatical words (articles, prepositions, numbers...)
+are written here.
 """
 
 from __future__ import annotations
 
+import json
 import re
 import unicodedata
 import weakref
 from dataclasses import asdict, dataclass, field
 from difflib import SequenceMatcher
+from functools import lru_cache
 from math import ceil
 from typing import Any
 
@@ -23,7 +26,7 @@ from .domain import Domain, Task, resolve_item_ref
 from .edit import ALL, Edit
 
 # --------------------------------------------------------------------------------------------------
-# English words (no domain words here)
+# Grammatical words (no domain words here)
 
 GLUE = {"a", "an", "the", "and", "with", "of", "on", "in", "or", "my", "me", "to", "for", "some", "your"}
 DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "that", "these", "those", "more"}
@@ -46,6 +49,8 @@ DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab"}
 WH = {"what", "which", "how", "why", "when", "where", "who", "whose"}
 AUX_QUESTION = {"do", "does", "did", "is", "are", "was", "were", "has", "have", "am"}
 NEGATIONS = {"not", "never", "nothing", "none", "cancel", "stop", "nevermind", "nope"}
+TALK = {"tell", "say", "sing", "explain", "show", "teach", "remind", "ask", "talk", "speak", "describe", "chat",
+        "joke", "weather", "story"}
 VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "things", "surprise", "usual",
          "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort"}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
@@ -87,7 +92,7 @@ def tokenize(text: str) -> list[str]:
 
 
 def stem(word: str) -> str:
-    """A crude singular: ``berries`` -> ``berry``, ``tomatoes`` -> ``tomato``, ``sandwiches`` -> ``sandwich``."""
+    """A crude singular: ``parties`` -> ``party``, ``boxes`` -> ``box``, ``glasses`` -> ``glass``."""
     if len(word) > 3 and word.isalpha() and word.endswith("s") and not word.endswith(("ss", "us", "is")):
         word = word[:-2] if word.endswith(("oes", "ches", "shes", "xes", "sses", "zes")) else word[:-1]
     return word[:-2] + "y" if word.endswith("ie") and len(word) > 3 else word
@@ -98,8 +103,9 @@ _SOUNDS = ((r"ph", "f"), (r"sch", "sk"), (r"[cs]h", "X"), (r"th", "0"), (r"wh", 
            (r"z", "s"), (r"v", "f"), (r"b", "p"), (r"d", "t"), (r"g", "k"))
 
 
+@lru_cache(maxsize=None)
 def sound(word: str) -> str:
-    """A rough phonetic key (consonant skeleton), for speech-to-text slips: ``accent`` ~ ``egg sandwich``."""
+    """A rough phonetic key (consonant skeleton), for speech-to-text slips (``danger`` ~ ``ginger``)."""
     for pattern, replacement in _SOUNDS:
         word = re.sub(pattern, replacement, word)
     if not word:
@@ -122,6 +128,7 @@ def distance(a: str, b: str) -> int:
     return prev[-1]
 
 
+@lru_cache(maxsize=1 << 16)
 def similarity(said: str, known: str) -> float:
     """How well a (stemmed) word the user said matches a known word: 1 exact, 0.8-0.9 a likely slip, else 0."""
     if said == known:
@@ -231,8 +238,8 @@ class Grounding:
         text: the message.
         tasks: known tasks named, best first; two with the same span are equally good readings.
         joined: the word between two named tasks ("or", "and"...), if any.
-        heads: tasks whose head word ("sandwich") was named without the rest of their name.
-        partial: tasks named in part ("the bacon one"), for matching against offered options.
+        heads: tasks whose head word ("juice" of "orange juice") was named without the rest of their name.
+        partial: tasks named in part ("the orange one"), for matching against offered options.
         items: items named (outside task names).
         quantities: ``{"value", "of", "ref"}`` for each number attached to a task, item or unknown thing.
         changes: edit operations found (remove, add, scale, swap, with items and counts).
@@ -258,7 +265,8 @@ class Grounding:
     stray: tuple[str, ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """Plain JSON values (lists, dicts, strings, numbers)."""
+        return json.loads(json.dumps(asdict(self)))
 
 
 @dataclass(frozen=True)
@@ -288,6 +296,10 @@ class _Match:
     end: int
     noisy: bool = False
     missing: int = 0
+    weight: float = 0.0  # how many of the message's words it explains (slips count less)
+
+    def key(self) -> tuple:
+        return self.score >= STRONG - 1e-9, round(self.weight, 6), self.score, -(self.end - self.start)
 
 
 def _match(phrase: Phrase, stems: list[str], lex: Lexicon) -> _Match | None:
@@ -303,26 +315,30 @@ def _match(phrase: Phrase, stems: list[str], lex: Lexicon) -> _Match | None:
                     continue
             if score:
                 hits.setdefault(k, []).append((score, j, j))
-    anchors = sorted({j for found in hits.values() for _, j, _ in found})
+    anchors = sorted({j for found in hits.values() for _, lo, hi in found for j in (lo, hi)})
     allowed = set(phrase.words)
     best: _Match | None = None
     for a, s in enumerate(anchors):
         for e in anchors[a:]:
             if e - s >= len(phrase.words) + 3 or any(stems[j] in HARD_STOPS for j in range(s, e + 1)):
                 break
-            if any(stems[j] in OPS_WORDS and stems[j] not in allowed for j in range(s, e + 1)):
+            if any(stems[j] in OPS_WORDS - GLUE and stems[j] not in allowed for j in range(s, e + 1)):
                 break
             found = _assign(hits, s, e)
             used = {j for _, lo, hi in found.values() for j in range(lo, hi + 1)}
+            if not found:
+                continue
             extras = [j for j in range(s, e + 1) if j not in used and stems[j] not in GLUE | FILLER
                       and stems[j] != ","]
             missing = len(phrase.content) - len(found)
-            score = sum(f[0] for f in found.values()) / len(phrase.content) - 0.15 * len(extras)
-            candidate = _Match(score, tuple(sorted(used)), min(used), max(used) + 1, missing=missing)
+            total = sum(f[0] for f in found.values()) - 0.15 * len(extras)
+            candidate = _Match(total / len(phrase.content), tuple(sorted(used)), min(used), max(used) + 1,
+                               missing=missing, weight=total)
             if missing:
                 candidate = _noisy(phrase, found, stems, lex, candidate)
-            if best is None or (candidate.score, -candidate.missing, -(candidate.end - candidate.start)) > \
-                    (best.score, -best.missing, -(best.end - best.start)):
+            elif any(_unknown_word(stems[j], lex) for j in extras):
+                continue  # "tea with mint and milk" is not "tea with milk"
+            if best is None or candidate.key() > best.key():
                 best = candidate
     return best
 
@@ -341,7 +357,7 @@ def _assign(hits, s: int, e: int) -> dict[int, tuple[float, int, int]]:
 
 
 def _noisy(phrase: Phrase, found: dict, stems: list[str], lex: Lexicon, match: _Match) -> _Match:
-    """Accept a name with one or two words garbled by speech-to-text ("bacon and accent sandwich").
+    """Accept a name with one or two words garbled by speech-to-text ("pear and danger juice").
 
     The missing words must be consecutive in the name, and the unknown words next to the match must sound
     like them (or like them followed by the next word). A single surviving word must be distinctive.
@@ -361,7 +377,7 @@ def _noisy(phrase: Phrase, found: dict, stems: list[str], lex: Lexicon, match: _
     if max(SequenceMatcher(None, said, sound(t)).ratio() for t in targets) < 0.75:
         return match
     used = tuple(sorted(set(match.positions) | set(noise)))
-    return _Match(STRONG, used, used[0], used[-1] + 1, noisy=True, missing=len(gone))
+    return _Match(STRONG, used, used[0], used[-1] + 1, noisy=True, missing=len(gone), weight=len(found) + 0.5)
 
 
 def _noise_run(stems: list[str], match: _Match, lex: Lexicon) -> list[int]:
@@ -400,20 +416,19 @@ def _task_mentions(stems: list[str], lex: Lexicon) -> tuple[list[TaskMention], d
         if m is None:
             continue
         if m.missing and not m.noisy:
-            partial.add(phrase.ref)
+            if any(stems[j] not in FILLER for j in m.positions):
+                partial.add(phrase.ref)
             continue
         old = best.get(phrase.ref)
-        if old is None or (m.score, len(phrase.content)) > (old[0].score, len(old[1].content)):
+        if old is None or m.key() > old[0].key():
             best[phrase.ref] = (m, phrase)
-    ranked = sorted(((m, p) for m, p in best.values() if m.score >= STRONG - 1e-9),
-                    key=lambda mp: (-mp[0].score, -len(mp[1].content), mp[0].start))
+    ranked = sorted(((m, p) for m, p in best.values() if m.key()[0]), key=lambda mp: mp[0].key(), reverse=True)
     chosen: list[tuple[_Match, Phrase]] = []
     for m, p in ranked:
         clash = [c for c in chosen if set(c[0].positions) & set(m.positions)]
         if not clash:
             chosen.append((m, p))
-        elif all(abs(c[0].score - m.score) < 1e-9 and len(c[1].content) == len(p.content)
-                 and (c[0].start, c[0].end) == (m.start, m.end) for c in clash):
+        elif all(c[0].key() == m.key() and (c[0].start, c[0].end) == (m.start, m.end) for c in clash):
             chosen.append((m, p))  # an equally good reading of the same words
     chosen.sort(key=lambda mp: mp[0].start)
     mentions = [TaskMention(p.ref, round(m.score, 3), m.start, m.end, m.noisy) for m, p in chosen]
@@ -516,7 +531,7 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
         return "punct"
     if word in ("and", "or", "but", "either", "nor"):
         return "conj"
-    for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE)):
+    for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
         if word in words:
             return kind
     if word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would"):
@@ -598,6 +613,7 @@ class _Parse:
     toks: list[str]
     labels: list[_Label]
     lex: Lexicon
+    limit: int
     changes: list[dict] = field(default_factory=list)
     unknown: list[dict] = field(default_factory=list)
     quantities: list[dict] = field(default_factory=list)
@@ -627,7 +643,7 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
     toks = tokenize(text)
     stems = [stem(t) for t in toks]
     mentions, taken, partial = _task_mentions(stems, lex)
-    parse = _Parse(toks, _label(toks, stems, lex, taken), lex)
+    parse = _Parse(toks, _label(toks, stems, lex, taken), lex, domain.limits.max_quantity)
     if _is_question(toks):
         parse.doubts.append("a question, not a request")
     _edit_words(parse)
@@ -757,22 +773,20 @@ def _pair(parse: _Parse, old: list[dict], new: list[dict]) -> None:
 
 
 def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
-    """Numbers before a task ("two sandwiches"), an item or an unknown thing, and "for two"."""
+    """Numbers before a task ("two juices"), an item or an unknown thing, and "for two"."""
     labels = parse.labels
     for i, lab in enumerate(labels):
         if lab.kind != "qty" or lab.used:
             continue
-        target = _next(labels, i)
-        before = _previous(labels, i)
-        if before is not None and before.word == "for" and mentions or \
-                labels[i - 1].word == "for" and i and mentions:
+        target = direct = _next(labels, i)
+        if i and labels[i - 1].word == "for" and mentions:  # "tea for two"
             target = next(lab for lab in labels if lab.kind == "task")
         if target is None or target.kind not in ("task", "item", "unknown"):
             continue
         lab.used = True
         if target.kind == "task":
             words = tuple(stem(t) for t in parse.toks[target.start:target.end] if t not in GLUE)
-            if any(p.content == words for p in lex.item_phrases) and lab.value != 1:
+            if target is direct and 1 < lab.value <= parse.limit and any(p.content == words for p in lex.item_phrases):
                 parse.doubts.append("a number before a name of both a task and an item")
             parse.quantities.append({"value": lab.value, "of": "task", "ref": target.value})
             if lab.value != 1:
@@ -783,7 +797,7 @@ def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
 
 
 def _request_frames(parse: _Parse) -> None:
-    """Unknown things asked for: "make me a pizza", "mow the lawn", "a pizza please"."""
+    """Unknown things asked for: "make me a kite", "mow the lawn", "a kite please"."""
     labels = parse.labels
     start = next((k for k, lab in enumerate(labels) if lab.kind != "filler"), None)
     for i, lab in enumerate(labels):
@@ -796,15 +810,18 @@ def _request_frames(parse: _Parse) -> None:
                 i == start and nxt is not None and nxt.word == "please"
             if not (opening or bare):
                 continue
-            verb, first = (lab.word, i + 1) if opening else ("make", i)
+            verb, first = (lab.word, i + 1) if opening else ("make", i - (i > 0 and labels[i - 1].word in DETERMINERS))
         else:
             verb, first = (lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"), i + 1
         while first < len(labels) and labels[first].word in ("me", "us", "you", "myself"):
             first += 1
         if first < len(labels) and labels[first].word == "to":
             continue
+        chunks, end = _slot(labels, first)
+        if chunks and end < len(labels) and labels[end].kind == "task" and labels[end].start == chunks[0][-1].end:
+            continue  # "a vegan latte": a modifier of a task, not a thing asked for
         lab.used = True
-        chunk = _slot(labels, first)[0][:1]
+        chunk = chunks[:1]
         thing = _chunk(chunk[0], parse.toks) if chunk else None
         if thing and "unknown" in thing:
             parse.things(chunk)
@@ -825,12 +842,15 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
         after = labels[i + 1] if i + 1 < len(labels) else None
         if lab.kind in ("wh",):
             parse.doubts.append("a question word")
-        elif lab.kind in ("neg", "vague"):
+        elif lab.kind in ("neg", "vague", "talk"):
             parse.doubts.append(f"'{lab.word}'")
-        elif lab.kind in ("item", "unknown", "itemword") and after is not None and after.kind == "task":
-            parse.doubts.append(f"'{lab.word}' before a task name changes it")
         elif lab.kind == "item" and any(m.start < lab.start < m.end for m in mentions):
             parse.changes.append({"op": "add", "item": lab.value, "count": None})
+        elif lab.kind == "item" and mentions and _listed(labels, i):  # "..., two more"
+            count = labels[i - 1].value if labels[i - 1].kind == "qty" else None
+            parse.changes.append({"op": "add", "item": lab.value, "count": count})
+        elif lab.kind in ("item", "unknown", "itemword") and after is not None and after.kind == "task":
+            parse.doubts.append(f"'{lab.word}' before a task name changes it")
         elif lab.kind in ("item", "taskword") and not mentions:
             named.append(stem(lab.word) if lab.kind == "taskword" else _head_of(parse, lab))
         else:
@@ -839,6 +859,14 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
     if named and all(word in heads for word in named):
         return list(dict.fromkeys(candidates)), stray
     return [], stray
+
+
+def _listed(labels: list[_Label], i: int) -> bool:
+    """Whether the item at ``i`` follows a comma (past its number and article)."""
+    k = i - 1
+    while k > 0 and labels[k].kind in ("qty", "filler"):
+        k -= 1
+    return k >= 0 and labels[k].word == ","
 
 
 def _head_of(parse: _Parse, lab: _Label) -> str:
@@ -971,7 +999,7 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain) -> Edit | Non
 
 
 def _edit_over_bounds(edit: Edit, domain: Domain) -> str | None:
-    """A step of the edited task whose number would pass its parameter's bound ("triple bacon")."""
+    """A step of the edited task whose number would pass its parameter's bound ("triple ginger")."""
     for step in domain.tasks[edit.base_task].steps:
         action = domain.actions[step.action]
         values = {p.name: a for p, a in zip(action.params, step.args)}

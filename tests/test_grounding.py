@@ -1,0 +1,315 @@
+"""Catalogue grounding: deterministic parsing of requests against a domain, and its two nodes."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from engine.domain import load_domain
+from engine.grounding import decide, ground, similarity, sound, stem, tokenize
+
+KITCHEN = load_domain("kitchen")
+BAE, AVO, PBJ = "bacon_and_egg_sandwich", "avocado_toast_with_sausage_on_the_side", "peanut_butter_and_jelly_sandwich"
+STIR, PAN, FEB = "vegetable_stir_fry_with_rice", "pancakes_with_maple_syrup_and_berries", "full_english_breakfast"
+HUE, QUE = "tortilla_with_tomatoes_beans_and_egg_huevos_rancheros", "bean_and_cheese_quesadilla"
+BRU, CLEAN = "grilled_tomato_and_mushroom_bruschetta", "clean_living_room_floor"
+
+# Each case: (message, expected). Expected is ("clear", task), ("modification", task, edit dict),
+# ("infeasible", words of the reason), ("ambiguous", [candidates]) or None (grounding must abstain).
+TITLES = [(t.title, ("clear", t.id)) for t in KITCHEN.tasks.values()]
+ALIASES = [(a, ("clear", t.id)) for t in KITCHEN.tasks.values() for a in t.aliases]
+PARAPHRASES = [
+    ("could you make me a bacon-and-egg sandwich please", ("clear", BAE)),
+    ("sandwich with bacon and egg please", ("clear", BAE)),
+    ("two slices... no wait, just a bacon and egg sandwich", None),
+    ("I'd like the avocado toast with sausage on the side", ("clear", AVO)),
+    ("can I get a PB&J?", ("clear", PBJ)),
+    ("peanut butter and jelly sandwiches please", ("clear", PBJ)),
+    ("veggie stir fry please", ("clear", STIR)),
+    ("I'll have the pancakes with syrup", ("clear", PAN)),
+    ("just the pancakes", ("clear", PAN)),
+    ("one full English, please", ("clear", FEB)),
+    ("hey Gregory, a full breakfast would be great", ("clear", FEB)),
+    ("I'm in the mood for huevos rancheros", ("clear", HUE)),
+    ("a cheese quesadilla would be lovely thanks", ("clear", QUE)),
+    ("could I have the bruschetta?", ("clear", BRU)),
+    ("please clean the floor", ("clear", CLEAN)),
+    ("can you vacuum and mop the floor", ("clear", CLEAN)),
+]
+TYPOS = [
+    ("bacon and eg sandwhich", ("clear", BAE)),
+    ("avocado tost with sausage", ("clear", AVO)),
+    ("peanut buter and jely sandwich", ("clear", PBJ)),
+    ("vegtable stir fry with rice", ("clear", STIR)),
+    ("pancakes with mapel syrup and berries", ("clear", PAN)),
+    ("full englsh breakfast", ("clear", FEB)),
+    ("huevos rancheroes", ("clear", HUE)),
+    ("bean and cheese quesadila", ("clear", QUE)),
+    ("a kesadilla please", ("clear", QUE)),
+    ("grilled tomato and mushroom bruschete", ("clear", BRU)),
+    ("clean the livng room flor", ("clear", CLEAN)),
+]
+SPEECH = [
+    ("bacon and accent sandwich", ("clear", BAE)),
+    ("bacon and accent", ("clear", BAE)),
+    ("pan cakes with maple syrup and berries", ("clear", PAN)),
+    ("a full english brake fast", ("clear", FEB)),
+    ("bruce getta please", ("clear", BRU)),
+    ("peanut butter and jelly sand witch", ("clear", PBJ)),
+    ("vegetable steer fry", ("clear", STIR)),
+    ("bacon and pizza sandwich", None),  # not a slip of the tongue: pizza does not sound like egg
+]
+MODIFICATIONS = [
+    ("bacon and egg sandwich without bacon", ("modification", BAE, {"remove": ["bacon"]})),
+    ("full English, hold the beans", ("modification", FEB, {"remove": ["beans"]})),
+    ("pancakes but no berries please", ("modification", PAN, {"remove": ["berries"]})),
+    ("bruschetta minus the mushrooms", ("modification", BRU, {"remove": ["mushrooms"]})),
+    ("full english breakfast but not the mushrooms", ("modification", FEB, {"remove": ["mushrooms"]})),
+    ("can I get the quesadilla without beans?", ("modification", QUE, {"remove": ["beans"]})),
+    ("huevos rancheros with extra cheese", ("modification", HUE, {"add": ["cheese"]})),
+    ("the quesadilla with mushrooms added", ("modification", QUE, {"add": ["mushrooms"]})),
+    ("add cheese to the bacon and egg sandwich", ("modification", BAE, {"add": ["cheese"]})),
+    ("pancakes plus bacon", ("modification", PAN, {"add": ["bacon"]})),
+    ("bacon and egg sandwich with tomatoes on top", ("modification", BAE, {"add": ["tomatoes"]})),
+    ("bacon egg and cheese sandwich", ("modification", BAE, {"add": ["cheese"]})),
+    ("swap the bacon for sausage in the bacon and egg sandwich",
+     ("modification", BAE, {"swap": [{"old": "bacon", "new": "sausages"}]})),
+    ("avocado toast, but swap the sausage for bacon",
+     ("modification", AVO, {"swap": [{"old": "sausages", "new": "bacon"}]})),
+    ("pancakes with bacon instead of berries",
+     ("modification", PAN, {"swap": [{"old": "berries", "new": "bacon"}]})),
+    ("pancakes, but replace the berries with jam",
+     ("modification", PAN, {"swap": [{"old": "berries", "new": "jelly"}]})),
+    ("avocado toast with bacon rather than sausage",
+     ("modification", AVO, {"swap": [{"old": "sausages", "new": "bacon"}]})),
+    ("bacon and egg sandwich with double bacon", ("modification", BAE, {"scale": {"bacon": 2.0}})),
+    ("bacon and egg sandwich with twice the bacon", ("modification", BAE, {"scale": {"bacon": 2.0}})),
+    ("pancakes with extra syrup", ("modification", PAN, {"scale": {"maple_syrup": 2.0}})),
+    ("peanut butter and jelly sandwich with double peanut butter",
+     ("modification", PBJ, {"scale": {"peanut_butter": 2.0}})),
+    ("stir fry with half the rice", ("modification", STIR, {"scale": {"rice": 0.5}})),
+    ("a double portion of pancakes", ("modification", PAN, {"scale": {"*": 2.0}})),
+    ("two bacon and egg sandwiches", ("modification", BAE, {"scale": {"*": 2.0}})),
+    ("pancakes for two", ("modification", PAN, {"scale": {"*": 2.0}})),
+    ("full english with 3 eggs", ("modification", FEB, {"set": {"egg": 3}})),
+    ("full english breakfast with two extra sausages", ("modification", FEB, {"set": {"sausages": 4}})),
+    ("bacon and egg sandwich with no bacon and extra cheese",
+     ("modification", BAE, {"remove": ["bacon"], "add": ["cheese"]})),
+]
+INFEASIBLE = [
+    ("pancakes with goat cheese", ("infeasible", "I don't have goat cheese")),
+    ("bacon and egg sandwich with vegan cheese please", ("infeasible", "I don't have vegan cheese")),
+    ("pancakes with chocolate chips, please", ("infeasible", "I don't have chocolate chips")),
+    ("can I get the quesadilla with chicken in it?", ("infeasible", "I don't have chicken")),
+    ("a pizza", ("infeasible", "I don't know how to make a pizza")),
+    ("can you make me a pizza?", ("infeasible", "I don't know how to make a pizza")),
+    ("I want a chicken curry", ("infeasible", "chicken curry")),
+    ("could you make some sushi", ("infeasible", "sushi")),
+    ("bake me a chocolate cake", ("infeasible", "I don't know how to bake a chocolate cake")),
+    ("can you clean the bathroom?", ("infeasible", "I don't know how to clean the bathroom")),
+    ("mow the lawn", ("infeasible", "I don't know how to mow the lawn")),
+    ("500 eggs", ("infeasible", "500 is more than the 10 I can make at once")),
+    ("I'd like 500 eggs please", ("infeasible", "500 is more than the 10")),
+    ("twenty sandwiches", ("infeasible", "20 is more than the 10 I can make at once")),
+    ("twenty bacon and egg sandwiches", ("infeasible", "20 is more than the 10")),
+    ("a full english with 8 eggs", ("infeasible", "8 is more than the 6 I can make at once")),
+    ("eleven pancakes", ("infeasible", "11 is more than the 10")),
+    ("a dozen quesadillas", ("infeasible", "12 is more than the 10")),
+]
+AMBIGUOUS = [
+    ("pancakes or a full english", ("ambiguous", [PAN, FEB])),
+    ("either the quesadilla or the bruschetta", ("ambiguous", [QUE, BRU])),
+    ("a sandwich", ("ambiguous", [BAE, PBJ])),
+    ("make me a sandwich", ("ambiguous", [BAE, PBJ])),
+    ("I'd like a sandwich please", ("ambiguous", [BAE, PBJ])),
+    ("cook me breakfast", ("ambiguous", [PAN, FEB])),
+    ("breakfast please", ("ambiguous", [PAN, FEB])),
+    # "something sweet": which tasks are sweet is in no name; a guessed candidate set would be worse than
+    # letting the LLM's follow-up question ask, so grounding abstains.
+    ("something sweet", None),
+]
+ABSTAIN = [
+    ("hello", None), ("how are you?", None), ("thanks!", None), ("good morning", None),
+    ("tell me a joke", None), ("what's the weather like?", None),
+    ("what can you make?", None), ("do you have cheese?", None), ("what is in the full english breakfast?", None),
+    ("is the bruschetta vegetarian?", None), ("how long do pancakes take?", None),
+    ("I'm hungry", None), ("surprise me", None), ("something nice", None),
+    ("whatever you think is best", None), ("I'd like something", None), ("anything with eggs", None),
+    ("asdf qwer", None), ("uh the um", None), ("blorp zing", None), ("the the the", None),
+    ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
+    ("pancakes and a full english", None),
+    ("a vegan bacon and egg sandwich", None),
+    ("plain pancakes", None), ("make me toast", None), ("some bacon", None),
+    ("vegetable stir fry with rice, no mushrooms", None),  # nothing to leave out: the LLM judges it
+    ("the second one", None),  # nothing was offered
+    ("the pancakes were great yesterday", None),
+    ("bacon and cheese sandwich", None),
+]
+CASES = TITLES + ALIASES + PARAPHRASES + TYPOS + SPEECH + MODIFICATIONS + INFEASIBLE + AMBIGUOUS + ABSTAIN
+
+
+def check(decision, expected) -> bool:
+    """Whether a decision is the expected one (category and what goes with it)."""
+    if expected is None or decision is None:
+        return decision is None and expected is None
+    if decision.category != expected[0]:
+        return False
+    if expected[0] == "clear":
+        return decision.task == expected[1]
+    if expected[0] == "modification":
+        return decision.task == expected[1] and decision.edit.as_dict() == {"base_task": expected[1], **expected[2]}
+    if expected[0] == "infeasible":
+        return expected[1] in decision.reason
+    return list(decision.candidates) == expected[1]
+
+
+@pytest.mark.parametrize("text, expected", CASES, ids=[c[0] for c in CASES])
+def test_kitchen(text, expected):
+    grounding = ground(text, KITCHEN)
+    decision = decide(grounding, KITCHEN)
+    assert check(decision, expected), f"{decision}\n{grounding}"
+
+
+OFFERED = [BAE, PAN]
+OPTIONS = [
+    ("option 2", ("clear", PAN)), ("the first one", ("clear", BAE)), ("the last one please", ("clear", PAN)),
+    ("2", ("clear", PAN)), ("the second", ("clear", PAN)), ("the sandwich", ("clear", BAE)),
+    ("number one", ("clear", BAE)), ("the second one without berries", ("modification", PAN, {"remove": ["berries"]})),
+    ("option 3", None), ("the first one, the pancakes", None),
+]
+
+
+@pytest.mark.parametrize("text, expected", OPTIONS, ids=[c[0] for c in OPTIONS])
+def test_references_to_offered_options(text, expected):
+    assert check(decide(ground(text, KITCHEN, offered=OFFERED), KITCHEN), expected)
+
+
+def test_offered_options_are_read_from_the_previous_robot_message():
+    previous = "Would you like the bacon and egg sandwich or the pancakes with maple syrup and berries?"
+    grounding = ground("the second one please", KITCHEN, previous=previous)
+    assert grounding.offered == (BAE, PAN) and grounding.option == 2
+    assert decide(grounding, KITCHEN).task == PAN
+    assert decide(ground("the second one please", KITCHEN, previous="How can I help?"), KITCHEN) is None
+
+
+def test_grounding_is_a_plain_dict_with_the_parts_found():
+    grounding = ground("two full english breakfasts with extra cheese and goat butter", KITCHEN)
+    value = grounding.as_dict()
+    assert value["tasks"][0]["task"] == FEB and value["quantities"][0] == {"value": 2, "of": "task", "ref": FEB}
+    assert {"op": "more", "item": "cheese", "count": None} in value["changes"]
+    assert value["unknown"] == [{"text": "goat butter", "slot": "edit", "verb": None}]
+    assert decide(grounding, KITCHEN).reason == "I don't have goat butter"
+
+
+# --------------------------------------------------------------------------------------------------
+# Words
+
+
+@pytest.mark.parametrize("word, singular", [("berries", "berry"), ("tomatoes", "tomato"), ("sandwiches", "sandwich"),
+                                            ("eggs", "egg"), ("veggies", "veggy"), ("veggie", "veggy"),
+                                            ("glasses", "glass"), ("cheese", "cheese"), ("hummus", "hummus")])
+def test_stem(word, singular):
+    assert stem(word) == singular
+
+
+def test_tokens_and_sounds():
+    assert tokenize("I'd like PB&J, caffè-latte!") == ["i", "would", "like", "pb", "and", "j", ",", "caffe", "latte", "!"]
+    assert sound("accent") == "AKSNT" and sound("quesadilla") == sound("kesadilla")
+    assert similarity("sandwhich", "sandwich") == 0.9 and similarity("eg", "egg") == 0.8
+    assert similarity("potato", "tomato") == 0 and similarity("please", "peas") == 0
+
+
+# --------------------------------------------------------------------------------------------------
+# Another domain: nothing above is specific to the kitchen
+
+JUICE = """\
+domain: juice
+title: Juice bar
+persona: {name: Jo, role: a robot that presses juice, greeting: "Hi, I am Jo."}
+limits: {max_quantity: 4, max_steps: 10}
+plans: {end_with: [serve]}
+item_kinds: {fruit: fresh fruit and roots, extra: something added to a glass, drink: made by an action}
+items:
+  orange: {kind: fruit, description: An orange., synonyms: [oranges], stock: 8}
+  apple: {kind: fruit, description: An apple., synonyms: [apples], stock: 8}
+  carrot: {kind: fruit, description: A carrot., synonyms: [carrots], stock: 8}
+  ginger: {kind: extra, description: A slice of root., stock: 4}
+  ice: {kind: extra, description: Frozen water., synonyms: [ice cubes], stock: 10}
+  juice: {kind: drink, description: A glass of pressed juice.}
+actions:
+  press:
+    description: Press fruit into a glass.
+    params: [{name: fruit, type: item, kinds: [fruit]}, {name: count, type: number, min: 1, max: 3}]
+    consumes: {$fruit: $count}
+    produces: {juice: 1}
+  add_to_glass:
+    description: Add an extra to the glass.
+    params: [{name: extra, type: item, kinds: [extra]}, {name: count, type: number, min: 1, max: 2}]
+    consumes: {$extra: $count, juice: 1}
+    produces: {juice: 1}
+  serve:
+    description: Hand the glass over.
+tasks:
+  orange_juice:
+    title: orange juice
+    aliases: [oj, fresh orange juice]
+    description: Press three oranges and serve.
+    steps: ["press(orange, 3)", "serve()"]
+  apple_juice:
+    title: apple juice
+    description: Press three apples and serve.
+    steps: ["press(apple, 3)", "serve()"]
+  carrot_and_ginger_juice:
+    title: carrot and ginger juice
+    description: Press carrots, add ginger and serve.
+    steps: ["press(carrot, 3)", "add_to_glass(ginger, 1)", "serve()"]
+"""
+JUICE_CASES = [
+    ("an orange juice please", ("clear", "orange_juice")),
+    ("oj", ("clear", "orange_juice")),
+    ("aple juice", ("clear", "apple_juice")),
+    ("juice with carrot and ginger", ("clear", "carrot_and_ginger_juice")),
+    ("carrot and ginger juice without ginger", ("modification", "carrot_and_ginger_juice", {"remove": ["ginger"]})),
+    ("orange juice with ice", ("modification", "orange_juice", {"add": ["ice"]})),
+    ("apple juice but swap the apples for carrots",
+     ("modification", "apple_juice", {"swap": [{"old": "apple", "new": "carrot"}]})),
+    ("orange juice with mango", ("infeasible", "I don't have mango")),
+    ("5 orange juices", ("infeasible", "5 is more than the 4 I can make at once")),
+    ("orange juice with 3 ice cubes", ("infeasible", "3 is more than the 2 I can make at once")),
+    ("a sandwich", ("infeasible", "I don't know how to make a sandwich")),
+    ("bacon and accent", None),
+    ("a juice", ("ambiguous", ["orange_juice", "apple_juice", "carrot_and_ginger_juice"])),
+    ("orange juice or apple juice", ("ambiguous", ["orange_juice", "apple_juice"])),
+    ("hello Jo", None), ("what do you have?", None),
+]
+
+
+@pytest.fixture(scope="module")
+def juice(tmp_path_factory):
+    path = tmp_path_factory.mktemp("juice") / "domain.yaml"
+    path.write_text(JUICE)
+    return load_domain(path)
+
+
+@pytest.mark.parametrize("text, expected", JUICE_CASES, ids=[c[0] for c in JUICE_CASES])
+def test_another_domain(juice, text, expected):
+    assert check(decide(ground(text, juice), juice), expected)
+
+
+def test_equally_close_names_are_ambiguous(tmp_path):
+    path = tmp_path / "domain.yaml"
+    path.write_text(JUICE.replace("aliases: [oj, fresh orange juice]", "aliases: [oj, fresh orange juice, lime juice]")
+                    .replace("title: carrot and ginger juice", "title: carrot and ginger juice\n    aliases: [lima juice]"))
+    domain = load_domain(path)
+    assert check(decide(ground("lim juice", domain), domain), ("ambiguous", ["orange_juice", "carrot_and_ginger_juice"]))
+
+
+def test_no_kitchen_word_in_the_grounding_code():
+    words = {w for item in KITCHEN.items.values() for name in (item.name, *item.synonyms)
+             for w in re.findall(r"[a-z]+", name.lower())} - {"side", "top", "plain", "and", "of", "on", "with"}
+    words |= {w for task in KITCHEN.tasks for w in task.split("_")} - {"and", "with", "on", "the", "side", "clean",
+                                                                        "living", "room", "floor", "full"}
+    for path in ("engine/grounding.py", "engine/nodes/grounding.py"):
+        code = Path(path).read_text().lower()
+        found = sorted(w for w in words if len(w) > 2 and re.search(rf"\b{w}\b", code))
+        assert not found, f"{path} names kitchen words: {found}"
