@@ -15,7 +15,7 @@ from .spec import NodeSpec, TreeSpec
 
 GLOBAL_VARS = ("history", "user_input", "domain")
 ANSWER_BY_TYPE_PARAM = {"llm_check": "yes_no", "confirm": "yes_no", "llm_choice": "letter",
-                        "knowno": "letter", "llm_text": "text", "llm_json": "json"}
+                        "knowno": "letter", "llm_text": "text", "llm_json": "json", "plan_edit": "json"}
 
 
 def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:

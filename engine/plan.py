@@ -10,18 +10,19 @@ from typing import Any
 import yaml
 
 from .domain import Domain, parse_call
+from .edit import ALL
 from .simulation import Problem, flow_problems
 
 
 @dataclass
 class Plan:
-    """An ordered list of call strings such as ``toast_bread(2)``, with an optional title."""
+    """An ordered list of call strings such as ``pack_box(2)``, with an optional title."""
 
     steps: list[str]
     title: str = ""
 
     def as_json(self) -> dict[str, Any]:
-        """The paper's format: ``{"sequence": [{"step": "1", "action": "toast_bread(2)"}, ...]}``."""
+        """The paper's format: ``{"sequence": [{"step": "1", "action": "pack_box(2)"}, ...]}``."""
         out: dict[str, Any] = {"sequence": [{"step": str(i), "action": a} for i, a in enumerate(self.steps, 1)]}
         if self.title:
             out["title"] = self.title
@@ -149,15 +150,22 @@ def plan_schema(domain: Domain, max_steps: int | None = None) -> dict[str, Any]:
 
 
 def edit_schema(domain: Domain) -> dict[str, Any]:
-    """JSON Schema of an intended edit of a known task, constrained to the domain's names."""
-    items = sorted(domain.items)
-    change = {"type": "array", "items": {"enum": items}, "maxItems": 6}
+    """JSON Schema of an intended edit of a known task (``Edit.as_dict``), constrained to the domain's
+    task and item names; ``scale`` also takes ``"*"`` (the whole task)."""
+    items = {"enum": sorted(domain.items)}
+    change = {"type": "array", "items": items, "maxItems": 6, "uniqueItems": True}
+    most = domain.limits.max_quantity
     return {
         "type": "object", "required": ["base_task"], "additionalProperties": False,
         "properties": {
             "base_task": {"enum": sorted(domain.tasks)},
             "remove": change, "add": change,
-            "scale": {"type": "object", "additionalProperties": {"type": "integer", "minimum": 1,
-                                                                 "maximum": domain.limits.max_quantity}},
+            "swap": {"type": "array", "maxItems": 6,
+                     "items": {"type": "object", "required": ["old", "new"], "additionalProperties": False,
+                               "properties": {"old": items, "new": items}}},
+            "scale": {"type": "object", "propertyNames": {"enum": [ALL, *sorted(domain.items)]},
+                      "additionalProperties": {"type": "number", "exclusiveMinimum": 0, "maximum": most}},
+            "set": {"type": "object", "propertyNames": items,
+                    "additionalProperties": {"type": "integer", "minimum": 1, "maximum": most}},
         },
     }

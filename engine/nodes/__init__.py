@@ -5,12 +5,13 @@ from __future__ import annotations
 from ..registry import NodeManifest, NodeRegistry
 from . import blackboard, composites, decorators
 from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
+from .editing import PlanEdit
 from .grounding import CatalogueGuard, GroundRequest
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
 from .planning import Execute, KnowNo, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
-          Execute, GroundRequest, CatalogueGuard)
+          Execute, GroundRequest, CatalogueGuard, PlanEdit)
 
 
 def _subtree(spec, children, context):

@@ -1,0 +1,55 @@
+"""Editing leaves: a plan for an intended edit of a known task, written by the planner (engine/planner.py)."""
+
+from __future__ import annotations
+
+from py_trees.common import Status
+
+from ..edit import Edit
+from ..llm.base import LLMError
+from ..plan import edit_schema
+from ..planner import PlanError, apply_edit
+from ..registry import Port
+from .base import PROMPT, EngineBehaviour, leaf
+
+
+@leaf("plan_edit", "action",
+      "Plan an intended edit of a known task (base_task, remove, add, swap, scale, set) from the actions' "
+      "effects, so the plan checks by construction; with no edit on the blackboard, ask the LLM for one as "
+      "JSON. Succeed with the plan written; fail with why the edit cannot be done.",
+      params={"prompt": {**PROMPT, "description": "Prompt asking the LLM for the edit as JSON when no edit is "
+                                                  "on the blackboard (leave out to require one)."}},
+      prompt_params=("prompt",),
+      ports=(Port("edit", "in", "Key holding the edit, e.g. from catalogue grounding.", "edit"),
+             Port("output", "out", "Where to write the plan (the paper's JSON sequence).", "plan"),
+             Port("errors", "out", "Where to write why the edit cannot be done.", "plan_errors")),
+      llm=True)
+class PlanEdit(EngineBehaviour):
+    def run(self) -> Status:
+        domain = self.runtime.domain
+        value = self.read("edit")
+        if value is None and "prompt" in self.params:
+            try:
+                value = self.runtime.llm.json(self.path, self.runtime.messages(self, self.params["prompt"]),
+                                              edit_schema(domain))
+            except LLMError as exc:
+                if exc.kind != "unparseable":
+                    raise
+                return self._fail(str(exc))
+        if value is None:
+            return self._fail("there is no edit to plan")
+        try:
+            edit = value if isinstance(value, Edit) else Edit.from_dict(value)
+            plan = apply_edit(edit, domain)
+        except PlanError as exc:
+            return self._fail(str(exc), edit.as_dict())
+        except (KeyError, TypeError, ValueError) as exc:
+            return self._fail(f"not an edit: {exc!r}")
+        self.write("output", plan.as_json())
+        self.write("errors", [])
+        self.runtime.note(self, edit=edit.as_dict(), steps=plan.steps)
+        return Status.SUCCESS
+
+    def _fail(self, message: str, edit: dict | None = None) -> Status:
+        self.write("errors", [message])
+        self.runtime.note(self, edit=edit, error=message)
+        return Status.FAILURE

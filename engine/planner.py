@@ -1,0 +1,442 @@
+"""The planner: a known task plus an intended edit (``engine.edit.Edit``) -> a plan, from the actions'
+effects. The LLM (or deterministic grounding) only says what to change; the steps are written here.
+
+- remove X: drops the steps that use X and those that use what was made from it; where a dropped step
+  turned X and one other made item into Z, that item takes Z's place ("without the topping": the base).
+- add X: places X (one, or ``set`` many) before the last step, with whatever makes it; adding an X the
+  task already places adds one more.
+- swap X for Y: Y as the argument where the task passes X and the action takes Y, else Y's steps where X
+  was placed, in the same amount.
+- scale / set: how much of an item is placed (or, for what remains at the end, made); ``*`` scales every
+  quantity of the task.
+
+Afterwards the quantities are balanced: what runs short is made by raising (or adding) the step that
+makes it, what would be left over by lowering (or removing) that step, within each parameter's bounds (a
+step beyond its bound is split). The result always passes ``check_plan``; an edit that cannot be applied
+raises ``PlanError`` saying why.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from .domain import Action, Arg, Domain, Task, _allowed_items, parse_call, resolve_item_ref
+from .edit import ALL, Edit
+from .errors import EngineError, did_you_mean
+from .plan import Plan, check_plan
+from .simulation import makers, run, users
+
+Step = tuple[str, tuple[Arg, ...]]
+
+
+class PlanError(EngineError):
+    """An edit that cannot be applied to its task, with what to do instead."""
+
+
+def apply_edit(edit: Edit, domain: Domain) -> Plan:
+    """The plan for ``edit``; raises ``PlanError`` when it cannot be done in ``domain``."""
+    planner = Planner(domain, edit.base_task)
+    unknown = sorted(i for i in edit.items() if i not in domain.items)
+    if unknown:
+        raise PlanError(f"unknown item {unknown[0]!r} ({did_you_mean(unknown[0], domain.items)})")
+    steps = planner.base
+    for item in edit.remove:
+        steps = planner.remove(steps, item)
+    for old, new in edit.swap:
+        steps = planner.swap(steps, old, new)
+    for item in edit.add:
+        steps = planner.add(steps, item, edit.set.get(item))
+    for item, count in edit.set.items():
+        if item not in edit.add:
+            steps = planner.set(steps, item, count)
+    for item, factor in edit.scale.items():
+        steps = planner.scale_all(steps, factor) if item == ALL else planner.scale(steps, item, factor)
+    planner.check_totals(steps)
+    plan = Plan([text(s) for s in steps], edit.describe())
+    report = check_plan(plan, domain)
+    if not report.valid:  # a planner bug, never the user's: say so plainly
+        raise PlanError("the edited plan does not check out: " + "; ".join(report.messages()))
+    return plan
+
+
+def text(step: Step) -> str:
+    return f"{step[0]}({', '.join(map(str, step[1]))})"
+
+
+def _round(value: float) -> int:
+    return max(1, math.floor(value + 0.5))
+
+
+class Planner:
+    """Edits of one known task, on steps written as ``(action, args)``."""
+
+    def __init__(self, domain: Domain, task_id: str):
+        if task_id not in domain.tasks:
+            raise PlanError(f"unknown task {task_id!r} ({did_you_mean(task_id, domain.tasks)})")
+        self.domain = domain
+        self.task: Task = domain.tasks[task_id]
+        self.base: list[Step] = [(s.action, tuple(s.args)) for s in self.task.steps]
+        self.placers = [a for a in domain.actions.values() if _placing(a)]
+
+    # -- what steps do --------------------------------------------------------------------------
+
+    def effects(self, step: Step) -> tuple[dict[str, int], dict[str, int]]:
+        return self.domain.actions[step[0]].bind(step[1])
+
+    def net(self, step: Step) -> dict[str, int]:
+        consumes, produces = self.effects(step)
+        return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
+
+    def placement(self, step: Step) -> tuple[str, int] | None:
+        """(item, index of its count) when the step places an item: uses it up and makes nothing."""
+        spot = _placing(self.domain.actions[step[0]])
+        return (str(step[1][spot[0]]), spot[1]) if spot else None
+
+    def placed(self, steps: Sequence[Step], item: str) -> int:
+        return sum(int(s[1][p[1]]) for s in steps if (p := self.placement(s)) and p[0] == item)
+
+    def remaining(self, steps: Sequence[Step], item: str) -> int:
+        """How much of ``item`` the steps leave at the end beyond the stock (the result itself)."""
+        return self.simulate(steps).stock.get(item, 0) - self.domain.items[item].stock
+
+    def amount(self, steps: Sequence[Step], item: str) -> int:
+        return self.placed(steps, item) or max(self.remaining(steps, item), 0)
+
+    def mentions(self, steps: Sequence[Step], item: str) -> bool:
+        return any(item in self.net(s) or item in s[1] for s in steps)
+
+    def simulate(self, steps: Sequence[Step]):
+        return run([(self.domain.actions[n], a) for n, a in steps], self.domain.items, self.domain.plan_use_up)
+
+    def form(self, steps: Sequence[Step], item: str) -> str | None:
+        """The item as the steps deliver it: itself if placed or left at the end, else what a step whose
+        only input is ``item`` makes of it (``raw`` -> ``prepared``), followed further the same way."""
+        if self.placed(steps, item) or self.remaining(steps, item) > 0:
+            return item
+        for step in steps:
+            net = self.net(step)
+            if [i for i, v in net.items() if v < 0] == [item]:
+                for made in (i for i, v in net.items() if v > 0):
+                    if (found := self.form(steps, made)) is not None:
+                        return found
+        return None
+
+    def placeable_form(self, item: str) -> str | None:
+        """``item`` if some action places it, else what one step makes of it alone that can be placed."""
+        if self._placers_of(item):
+            return item
+        for action, values in users(item, self.domain.actions, self.domain.items):
+            if len(action.consumes) == 1:
+                for key in action.produces:
+                    try:
+                        made = resolve_item_ref(key, values)
+                    except KeyError:  # names an item parameter left open
+                        continue
+                    if self._placers_of(made):
+                        return made
+        return None
+
+    def _placers_of(self, item: str) -> list[Action]:
+        return [a for a in self.placers
+                if item in _allowed_items(a.params[_placing(a)[0]], self.domain.items)]
+
+    # -- edits ------------------------------------------------------------------------------------
+
+    def remove(self, steps: list[Step], item: str) -> list[Step]:
+        if not self.mentions(steps, item):
+            raise PlanError(f"{self.task.title} has no {item} to leave out")
+        kept, needs = self._drop(steps, item)
+        result = self.balance(kept)
+        if not any(self.net(s) for s in result):
+            why = f": {text(needs)} needs it" if needs else ""
+            raise PlanError(f"without {item} nothing of {self.task.title} is left{why}; "
+                            "leave something else out or choose another task")
+        return result
+
+    def _drop(self, steps: list[Step], item: str) -> tuple[list[Step], Step | None]:
+        """The steps left without ``item`` and what was made from it (unbalanced), and the first dropped
+        step that made something else from it."""
+        gone, instead = {item}, {}  # instead: made item -> the item that takes its place
+        kept, needs = [], None
+        for name, args in steps:
+            step = (name, self._substitute(name, args, instead))
+            net = self.net(step)
+            made = [i for i, v in net.items() if v > 0]
+            uses = (gone | set(instead)) & set(self.effects(step)[0])
+            if not uses and not (made and set(made) <= gone):
+                kept.append(step)
+                continue
+            if uses:  # what it made from the item is gone too, or replaced by its one other made input
+                others = [i for i, v in net.items() if v < 0 and i not in gone and self.domain.items[i].stock == 0]
+                for thing in made:
+                    if len(others) == 1:
+                        instead[thing] = others[0]
+                    else:
+                        gone.add(thing)
+                if needs is None and made:
+                    needs = step
+        return kept, needs
+
+    def _substitute(self, name: str, args: tuple[Arg, ...], mapping: dict[str, str]) -> tuple[Arg, ...]:
+        """``args`` with each item named in ``mapping`` replaced where the parameter takes the new one."""
+        params = self.domain.actions[name].params
+        return tuple(mapping[a] if isinstance(a, str) and a in mapping
+                     and mapping[a] in _allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
+
+    def swap(self, steps: list[Step], old: str, new: str) -> list[Step]:
+        if not self.mentions(steps, old):
+            raise PlanError(f"{self.task.title} has no {old} to swap for {new}")
+        form = self.form(steps, old)
+        swapped = self._swap_arguments(steps, old, new)
+        if swapped is not None and not self.delivers(swapped, old, form):
+            return swapped
+        wanted = self.placeable_form(new)
+        if form is None or not self.placed(steps, form):
+            raise PlanError(f"{old} cannot be swapped in {self.task.title}: every step that uses it needs it "
+                            "as it is")
+        if wanted is None:
+            raise PlanError(f"no action places {new} (nor anything made from it)")
+        spots = [i for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form]
+        kept = [s for i, s in enumerate(steps) if i not in spots]
+        return self._place(kept, wanted, self.placed(steps, form), spots[0],
+                           [self.domain.actions[steps[spots[0]][0]]] + self._placers_of(wanted))
+
+    def delivers(self, steps: Sequence[Step], item: str, form: str | None) -> bool:
+        """Whether the steps still deliver ``item`` (as ``form``, the way the task delivered it) or, for
+        an item the task only used along the way, still use it."""
+        return self.amount(steps, form) > 0 if form else self.mentions(steps, item)
+
+    def _swap_arguments(self, steps: list[Step], old: str, new: str) -> list[Step] | None:
+        """``new`` wherever ``old`` is an argument the action also takes ``new`` as, and what it makes
+        renamed to match downstream (None when ``old`` is nowhere such an argument)."""
+        mapping, out = {old: new}, []
+        for name, args in steps:
+            changed = self._substitute(name, args, mapping)
+            if changed != args:
+                before, after = self.effects((name, args))[1], self.effects((name, changed))[1]
+                mapping.update({a: b for a, b in zip(sorted(before), sorted(after)) if a != b})
+            out.append((name, changed))
+        if out == steps:
+            return None
+        try:
+            return self.balance(out)
+        except PlanError:
+            return None
+
+    def add(self, steps: list[Step], item: str, count: int | None = None) -> list[Step]:
+        form = self.form(steps, item)
+        if form is not None:
+            return self.set(steps, form, count if count is not None else self.amount(steps, form) + 1)
+        wanted = self.placeable_form(item)
+        if wanted is None:
+            raise PlanError(f"no action places {item} (nor anything made from it)")
+        used = [self.domain.actions[s[0]] for s in reversed(steps) if self.placement(s)]
+        return self._place(steps, wanted, count or 1, len(steps) - 1, used + self._placers_of(wanted))
+
+    def _place(self, steps: list[Step], item: str, count: int, at: int, actions: list[Action]) -> list[Step]:
+        """A step placing ``count`` of ``item`` at index ``at``, by the first of ``actions`` that takes it
+        and leads to a balanced plan."""
+        errors = []
+        for action in dict.fromkeys(a for a in actions if a in self._placers_of(item)):
+            spot = _placing(action)
+            args: list[Arg] = [p.name for p in action.params]
+            args[spot[0]], args[spot[1]] = item, 1
+            try:
+                return self.balance(steps[:at] + self._sized((action.name, tuple(args)), spot[1], count)
+                                    + steps[at:])
+            except PlanError as exc:
+                errors.append(exc)
+        raise errors[0] if errors else PlanError(f"no action places {item}")
+
+    def set(self, steps: list[Step], item: str, count: int) -> list[Step]:
+        form = self.form(steps, item)
+        if form is None:
+            if self.mentions(steps, item):
+                raise self._fixed(item)
+            return self.add(steps, item, count)
+        spots = [i for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form]
+        if not spots:  # what the task leaves at the end: make more or fewer of it
+            maker = max(i for i, s in enumerate(steps) if self.net(s).get(form, 0) > 0)
+            return self.balance(self._resize(steps, maker, form, count - self.remaining(steps, form)))
+        shares = [count // len(spots) + (1 if j < count % len(spots) else 0) for j in range(len(spots))]
+        out: list[Step] = []
+        for i, step in enumerate(steps):
+            if i in spots:
+                share = shares[spots.index(i)]
+                out += self._sized(step, self.placement(step)[1], share) if share else []
+            else:
+                out.append(step)
+        return self.balance(out)
+
+    def scale(self, steps: list[Step], item: str, factor: float) -> list[Step]:
+        form = self.form(steps, item)
+        if form is None:
+            raise self._fixed(item) if self.mentions(steps, item) else PlanError(f"{self.task.title} has no {item}")
+        return self.set(steps, form, _round(self.amount(steps, form) * factor))
+
+    def scale_all(self, steps: list[Step], factor: float) -> list[Step]:
+        out: list[Step] = []
+        for name, args in steps:
+            params = self.domain.actions[name].params
+            numbers = [i for i, p in enumerate(params) if p.type == "number"]
+            if numbers:
+                scaled = tuple(max(params[i].min, _round(a * factor)) if i in numbers else a
+                               for i, a in enumerate(args))
+                out += self._sized((name, scaled), numbers[0], scaled[numbers[0]])
+            elif any(v > 0 for v in self.net((name, args)).values()):
+                out += [(name, args)] * _round(factor)
+            else:
+                out.append((name, args))
+        result = self.balance(out)
+        if result == steps:
+            raise PlanError(f"{self.task.title} has no quantity to scale")
+        return result
+
+    def _fixed(self, item: str) -> PlanError:
+        return PlanError(f"{self.task.title} always uses the same amount of {item}; change something else")
+
+    def check_totals(self, steps: Sequence[Step]) -> None:
+        limit = self.domain.limits.max_quantity
+        for item in {p[0] for s in steps if (p := self.placement(s))}:
+            if self.placed(steps, item) > limit:
+                raise PlanError(f"{self.placed(steps, item)} {item} is more than the {limit} of one thing a plan "
+                                "may hold; ask for fewer")
+
+    # -- quantities --------------------------------------------------------------------------------
+
+    def _sized(self, step: Step, index: int, count: int) -> list[Step]:
+        """``step`` with its number argument ``index`` set to ``count``, split over several steps where
+        ``count`` is beyond the parameter's maximum."""
+        param = self.domain.actions[step[0]].params[index]
+        out = []
+        while count > 0:
+            part = min(count, param.max)
+            out.append((step[0], step[1][:index] + (part,) + step[1][index + 1:]))
+            count -= part
+        return out
+
+    def _resize(self, steps: list[Step], index: int, item: str, delta: int) -> list[Step]:
+        """Make ``delta`` more (or fewer) of ``item`` at step ``index`` (which makes it)."""
+        name, args = steps[index]
+        action = self.domain.actions[name]
+        values = {p.name: a for p, a in zip(action.params, args)}
+        quantity = next((q[1:] for key, q in action.produces.items()
+                         if isinstance(q, str) and resolve_item_ref(key, values) == item), None)
+        if quantity is None:  # a fixed amount: repeat the step, or drop it
+            per = self.net(steps[index])[item]
+            if delta > 0:
+                return steps[:index + 1] + [steps[index]] * math.ceil(delta / per) + steps[index + 1:]
+            return steps[:index] + steps[index + 1:]
+        k = [p.name for p in action.params].index(quantity)
+        count = int(args[k]) + delta
+        if count < action.params[k].min:
+            return steps[:index] + steps[index + 1:]
+        return steps[:index] + self._sized(steps[index], k, count) + steps[index + 1:]
+
+    def balance(self, steps: list[Step]) -> list[Step]:
+        """``steps`` with every shortage and leftover of the simulation resolved."""
+        for _ in range(8 * len(steps) + 40):
+            result = self.simulate(steps)
+            if result.shortages:
+                short = result.shortages[0]
+                steps = self._more(steps, short.step - 1, short.item, short.needed - short.available)
+            elif result.leftovers:
+                left = result.leftovers[0]
+                steps = self._resize(steps, left.step - 1, left.item, -left.amount)
+            else:
+                return steps
+        raise PlanError(f"the quantities of {self.task.title} do not settle after this edit")
+
+    def _more(self, steps: list[Step], index: int, item: str, deficit: int) -> list[Step]:
+        """Make ``deficit`` more of ``item`` before step ``index``: by the last step that makes it, or a
+        new step (only for what a plan must use up: cooked food, fetched tools)."""
+        for i in range(index - 1, -1, -1):
+            if self.net(steps[i]).get(item, 0) > 0:
+                return self._resize(steps, i, item, deficit)
+        spec = self.domain.items[item]
+        new = self._maker(item) if spec.kind in self.domain.plan_use_up else None
+        if new is not None:
+            return steps[:index] + [new] + steps[index:]
+        if not spec.stock:
+            raise PlanError(f"{text(steps[index])} needs {item}, which nothing before it makes")
+        total = sum(self.effects(s)[0].get(item, 0) for s in steps)
+        raise PlanError(f"this would need {total} {item} and there {'is' if spec.stock == 1 else 'are'} only "
+                        f"{spec.stock} in stock; ask for less")
+
+    def _maker(self, item: str) -> Step | None:
+        """A step making one (or the least) of ``item``, with every item argument fixed."""
+        for action, values in makers(item, self.domain.actions, self.domain.items):
+            args: list[Arg] = []
+            for param in action.params:
+                choices = _allowed_items(param, self.domain.items) if param.type == "item" else [param.min]
+                if param.name in values:
+                    args.append(values[param.name])
+                elif len(choices) == 1:
+                    args.append(choices[0])
+                else:
+                    break
+            else:
+                return action.name, tuple(args)
+        return None
+
+
+def _placing(action: Action) -> tuple[int, int] | None:
+    """(index of the item parameter, index of the count) when ``action`` uses up ``$item: $count`` and
+    makes nothing it did not use (it places the item where the result is assembled)."""
+    names = [p.name for p in action.params]
+    if not set(action.produces) <= set(action.consumes):
+        return None
+    for key, quantity in action.consumes.items():
+        if (key.startswith("$") and not key.startswith("${") and isinstance(quantity, str)
+                and key[1:] in names and quantity[1:] in names):
+            item, count = names.index(key[1:]), names.index(quantity[1:])
+            if action.params[item].type == "item" and action.params[count].type == "number":
+                return item, count
+    return None
+
+
+def edit_problems(plan: Plan, edit: Edit, domain: Domain) -> list[str]:
+    """How a (valid) plan fails to do what ``edit`` asks of its base task: a removed item still used, an
+    added one missing, a quantity not as asked. Empty when it does what was asked."""
+    planner = Planner(domain, edit.base_task)
+    base, mine = planner.base, [(n, tuple(a)) for n, a in map(parse_call, plan.steps)]
+    problems = []
+
+    def gone(item: str) -> None:
+        for name in dict.fromkeys([item, planner.form(base, item) or item]):
+            if planner.mentions(mine, name):
+                problems.append(f"{name} is still in the plan")
+
+    def amount(item: str, expected: int) -> None:
+        form = planner.form(base, item) or planner.form(mine, item) or planner.placeable_form(item) or item
+        if planner.amount(mine, form) != expected:
+            problems.append(f"{planner.amount(mine, form)} {form} instead of {expected}")
+
+    for item in edit.remove:
+        gone(item)
+    for old, new in edit.swap:
+        if planner.delivers(mine, old, planner.form(base, old)):
+            problems.append(f"{old} is still in the plan")
+        if not planner.mentions(mine, new) and not planner.mentions(mine, planner.placeable_form(new) or new):
+            problems.append(f"{new} is not in the plan")
+    for item in edit.add:
+        form = planner.form(base, item)
+        amount(item, edit.set.get(item) or (planner.amount(base, form) if form else 0) + 1)
+    for item, count in edit.set.items():
+        if item not in edit.add:
+            amount(item, count)
+    for item, factor in edit.scale.items():
+        targets = [item] if item != ALL else sorted({i for s in base for i, v in planner.net(s).items() if v > 0}
+                                                    | {p[0] for s in base if (p := planner.placement(s))})
+        for target in targets:
+            form = planner.form(base, target) or target
+            expected = planner.amount(base, form) or _made(planner, base, form)
+            got = planner.amount(mine, form) or _made(planner, mine, form)
+            if got != _round(expected * factor):
+                problems.append(f"{got} {form} instead of {_round(expected * factor)}")
+    return problems
+
+
+def _made(planner: Planner, steps: Sequence[Step], item: str) -> int:
+    return sum(max(planner.net(s).get(item, 0), 0) for s in steps)
