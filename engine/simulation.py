@@ -162,7 +162,7 @@ def users(item: str, actions: Mapping[str, Action | None], items: Mapping[str, I
 
 
 def template(action: Action, values: Mapping[str, Arg]) -> str:
-    """A call with the given arguments and parameter names for the others: ``place_on_plate(egg, count)``."""
+    """A call with the given arguments and parameter names for the others: ``pack(item, count)``."""
     return f"{action.name}({', '.join(str(values.get(p.name, p.name)) for p in action.params)})"
 
 
