@@ -645,7 +645,7 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
     mentions, taken, partial = _task_mentions(stems, lex)
     parse = _Parse(toks, _label(toks, stems, lex, taken), lex, domain.limits.max_quantity)
     if _is_question(toks):
-        parse.doubts.append("a question, not a request")
+        parse.doubts.append("a question")
     _edit_words(parse)
     _counts(parse, mentions, lex)
     _request_frames(parse)
@@ -841,12 +841,12 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
             continue
         after = labels[i + 1] if i + 1 < len(labels) else None
         if lab.kind in ("wh",):
-            parse.doubts.append("a question word")
+            parse.doubts.append("a question")
         elif lab.kind in ("neg", "vague", "talk"):
             parse.doubts.append(f"'{lab.word}'")
         elif lab.kind == "item" and any(m.start < lab.start < m.end for m in mentions):
             parse.changes.append({"op": "add", "item": lab.value, "count": None})
-        elif lab.kind == "item" and mentions and _listed(labels, i):  # "..., two more"
+        elif lab.kind == "item" and mentions and _listed(labels, i):  # "..., two cups"
             count = labels[i - 1].value if labels[i - 1].kind == "qty" else None
             parse.changes.append({"op": "add", "item": lab.value, "count": count})
         elif lab.kind in ("item", "unknown", "itemword") and after is not None and after.kind == "task":

@@ -313,3 +313,111 @@ def test_no_kitchen_word_in_the_grounding_code():
         code = Path(path).read_text().lower()
         found = sorted(w for w in words if len(w) > 2 and re.search(rf"\b{w}\b", code))
         assert not found, f"{path} names kitchen words: {found}"
+
+
+# --------------------------------------------------------------------------------------------------
+# The nodes, through a real session
+
+TREE = """\
+tree: grounded
+root:
+  type: sequence
+  children:
+    - {type: ground_request OFFERED}
+    - type: selector
+      children:
+        - type: sequence
+          name: clear
+          children:
+            - {type: catalogue_guard, decides: clear}
+            - {type: execute, task: task, category: clear}
+        - type: sequence
+          name: modification
+          children:
+            - {type: catalogue_guard, decides: modification}
+            - {type: say, text: "{{ task.title }}, changed: {{ edit }}", category: modification}
+            - {type: await_user}
+        - type: sequence
+          name: infeasible
+          children:
+            - {type: catalogue_guard, decides: infeasible}
+            - {type: say, text: "Sorry, {{ reason }}.", category: infeasible}
+            - {type: await_user}
+        - type: sequence
+          name: ambiguous
+          children:
+            - {type: catalogue_guard, decides: ambiguous}
+            - type: say
+              text: "Which one: {% for c in candidates %}the {{ c.title }}{{ ' or ' if not loop.last }}{% endfor %}?"
+              category: ambiguous
+            - {type: await_user}
+        - {type: say, text: "Let me think about that.", category: fallback}
+"""
+
+
+class Recorder:
+    def __init__(self):
+        self.runs = []
+
+    def execute(self, plan, task, domain):
+        self.runs.append(task.id if task else plan.title)
+
+
+def grounded_session(tmp_path, offered_port=False):
+    from engine.llm.scripted import ScriptedLLM
+    from engine.session import Session
+
+    path = tmp_path / "grounded.yaml"
+    path.write_text(TREE.replace(" OFFERED", ", offered: candidates" if offered_port else ""))
+    executor = Recorder()
+    return Session(path, "kitchen", ScriptedLLM({}), executor=executor), executor
+
+
+def _notes(reply, node_type):
+    return [n for n in reply.notes if node_type in n["node"].rsplit("/", 1)[-1]]
+
+
+def test_clear_request_runs_the_task_without_an_llm_call(tmp_path):
+    s, executor = grounded_session(tmp_path)
+    reply = s.send("could you make me a bacon-and-egg sandwich please")
+    assert (reply.category, reply.task, reply.done, reply.llm_calls) == ("clear", BAE, True, 0)
+    assert executor.runs == [BAE]
+    seen = _notes(reply, "ground_request")[0]
+    assert seen["tasks"] == [BAE] and seen["decision"] == "clear"
+    assert s.blackboard_values()["grounding"]["decision"]["task"] == BAE
+
+
+def test_modification_writes_the_task_and_the_edit(tmp_path):
+    s, executor = grounded_session(tmp_path)
+    reply = s.send("full English, hold the beans")
+    assert reply.category == "modification" and not reply.done and not executor.runs
+    assert reply.text.startswith("full English breakfast, changed:")
+    values = s.blackboard_values()
+    assert values["edit"] == {"base_task": FEB, "remove": ["beans"]} and values["task"]["id"] == FEB
+
+
+def test_infeasible_says_the_reason(tmp_path):
+    s, _ = grounded_session(tmp_path)
+    reply = s.send("pancakes with goat cheese please")
+    assert (reply.category, reply.text) == ("infeasible", "Sorry, I don't have goat cheese.")
+    guards = _notes(reply, "catalogue_guard")
+    assert [g["decision"] for g in guards] == ["infeasible"] * 3 and guards[-1]["reason"] == "I don't have goat cheese"
+
+
+@pytest.mark.parametrize("offered_port", [False, True], ids=["from the previous message", "from the blackboard"])
+def test_ambiguous_offers_the_candidates_and_an_option_picks_one(tmp_path, offered_port):
+    s, executor = grounded_session(tmp_path, offered_port)
+    first = s.send("make me a sandwich")
+    assert first.category == "ambiguous"
+    assert first.text == "Which one: the bacon and egg sandwich or the peanut butter and jelly sandwich?"
+    second = s.send("the second one")
+    assert (second.category, second.task, second.done) == ("clear", PBJ, True) and executor.runs == [PBJ]
+
+
+def test_unsure_grounding_lets_the_rest_of_the_tree_decide(tmp_path):
+    s, executor = grounded_session(tmp_path)
+    reply = s.send("hello, how are you?")
+    assert (reply.category, reply.text) == ("fallback", "Let me think about that.") and not executor.runs
+    assert s.blackboard_values()["grounding"]["decision"] is None
+    assert {g["decision"] for g in _notes(reply, "catalogue_guard")} == {None}
+    assert _notes(reply, "ground_request")[0]["doubts"] == ["a question"]
