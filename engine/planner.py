@@ -350,7 +350,7 @@ class Planner:
 
     def _more(self, steps: list[Step], index: int, item: str, deficit: int) -> list[Step]:
         """Make ``deficit`` more of ``item`` before step ``index``: by the last step that makes it, or a
-        new step (only for what a plan must use up: cooked food, fetched tools)."""
+        new step (only for what a plan must use up: made goods, fetched tools)."""
         for i in range(index - 1, -1, -1):
             if self.net(steps[i]).get(item, 0) > 0:
                 return self._resize(steps, i, item, deficit)
