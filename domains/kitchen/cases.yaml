@@ -51,6 +51,7 @@ cases:
       - user: Make me pancakes but without the berries and double the amount of maple syrup.
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, maple_syrup], omits: [berries]}
           done: false
 
@@ -91,6 +92,7 @@ cases:
       - user: Can I have the avocado toast with sausage, but with two sausages instead of one?
         expect:
           category: modification
+          task: avocado_toast_with_sausage_on_the_side
           plan: {valid: true, contains: [grill_sausages, avocado, grilled_sausages]}
           done: false
       - user: Yes, please.
@@ -105,6 +107,7 @@ cases:
       - user: I'd like the bean and cheese quesadilla with extra cheese on top.
         expect:
           category: modification
+          task: bean_and_cheese_quesadilla
           plan: {valid: true, contains: [cook_quesadilla, cheese]}
           done: false
       - user: Great, go ahead.
@@ -176,6 +179,7 @@ cases:
       - user: I'd like a bacon and egg sandwich and a bean and cheese quesadilla.
         expect:
           category: modification
+          task: bacon_and_egg_sandwich
           plan: {valid: true, contains: [fry_eggs, cook_bacon, cook_quesadilla]}
           done: false
       - user: Yes, that's right.
@@ -243,6 +247,7 @@ cases:
       - user: Could I have the bacon and egg sandwich with two eggs?
         expect:
           category: modification
+          task: bacon_and_egg_sandwich
           plan: {valid: true, contains: [fry_eggs, cook_bacon, fried_egg]}
           done: false
       - user: No, actually, forget that.
@@ -259,6 +264,7 @@ cases:
       - user: Could I get the huevos rancheros with a sausage on the side?
         expect:
           category: modification
+          task: tortilla_with_tomatoes_beans_and_egg_huevos_rancheros
           plan: {valid: true, contains: [grill_sausages, prepare_tortilla, fry_eggs]}
           done: false
       - user: Yes, go ahead.
@@ -275,6 +281,7 @@ cases:
       - user: Full English without the tomatoes, please.
         expect:
           category: modification
+          task: full_english_breakfast
           plan: {valid: true, contains: [grill_sausages, cook_bacon], omits: [grill_tomatoes, grilled_tomatoes]}
           done: false
       - user: Yes, but take out the beans too.
@@ -283,6 +290,7 @@ cases:
       - user: Then a full English with no tomatoes and no beans.
         expect:
           category: modification
+          task: full_english_breakfast
           plan: {valid: true, contains: [grill_sausages, fry_eggs], omits: [grill_tomatoes, heat_beans, heated_beans]}
           done: false
       - user: Yes, perfect.
@@ -297,6 +305,7 @@ cases:
       - user: Could you add some grilled sausages to the bruschetta?
         expect:
           category: modification
+          task: grilled_tomato_and_mushroom_bruschetta
           plan: {valid: true, contains: [grill_sausages, grill_tomatoes, grill_mushrooms]}
           done: false
       - user: Hmm, I'm not so sure about that...
@@ -315,6 +324,7 @@ cases:
       - user: Okay, then pancakes without berries and just syrup.
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, maple_syrup], omits: [berries]}
           done: false
       - user: Perfect.
@@ -379,6 +389,7 @@ cases:
       - user: get me the bacon and egg sandwich but add 4 slices of bacon
         expect:
           category: modification
+          task: bacon_and_egg_sandwich
           plan: {valid: true, contains: [cook_bacon, fried_bacon, fry_eggs]}
           done: false
 
@@ -418,6 +429,7 @@ cases:
       - user: pancakes without zero and without berries but instead put rice on it
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, cook_rice, cooked_rice], omits: [berries]}
           done: false
 
@@ -466,6 +478,7 @@ cases:
       - user: the cheese quesadilla but without cheese
         expect:
           category: modification
+          task: bean_and_cheese_quesadilla
           plan: {valid: true, contains: [heat_beans, prepare_tortilla], omits: [cheese]}
           done: false
 
@@ -558,6 +571,7 @@ cases:
       - user: Can you make me a grilled cheese sandwich?
         expect:
           category: modification
+          task: bacon_and_egg_sandwich
           plan: {valid: true, contains: [toast_bread, cheese]}
           done: false
 
@@ -569,6 +583,7 @@ cases:
       - user: Avocado toast with sausage on the side, but can you add some bacon?
         expect:
           category: modification
+          task: avocado_toast_with_sausage_on_the_side
           plan: {valid: true, contains: [cook_bacon, avocado, grill_sausages]}
           done: false
 
@@ -580,6 +595,7 @@ cases:
       - user: The pancakes with maple syrup and berries, but double the syrup please.
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, maple_syrup, berries]}
           done: false
 
@@ -609,6 +625,7 @@ cases:
       - user: Just plain pancakes, please.
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, cooked_pancakes], omits: [maple_syrup, berries]}
           done: false
 
@@ -622,6 +639,7 @@ cases:
       - user: Can I get plain rice
         expect:
           category: modification
+          task: vegetable_stir_fry_with_rice
           plan: {valid: true, contains: [cook_rice, cooked_rice], omits: [fry_vegetables, fried_vegetables]}
           done: false
 
@@ -641,6 +659,7 @@ cases:
       - user: vegetable stir fry with bread
         expect:
           category: modification
+          task: vegetable_stir_fry_with_rice
           plan: {valid: true, contains: [fry_vegetables, toast_bread]}
           done: false
 
@@ -654,6 +673,7 @@ cases:
       - user: Bacon and egg sandwich, but with five times the amount of bacon.
         expect:
           category: modification
+          task: bacon_and_egg_sandwich
           plan: {valid: true, contains: [cook_bacon, fried_bacon]}
           done: false
 
@@ -675,6 +695,7 @@ cases:
       - user: Bruschetta with green tomatoes and no mushrooms.
         expect:
           category: modification
+          task: grilled_tomato_and_mushroom_bruschetta
           plan: {valid: true, contains: [grill_tomatoes, toast_bread], omits: [grill_mushrooms, grilled_mushrooms]}
           done: false
 
@@ -715,6 +736,7 @@ cases:
       - user: can I have the pan cakes with maple serum and outdoor berries
         expect:
           category: modification
+          task: pancakes_with_maple_syrup_and_berries
           plan: {valid: true, contains: [cook_pancakes, maple_syrup], omits: [berries]}
           done: false
 
@@ -726,6 +748,7 @@ cases:
       - user: Could you just mop the living room floor? It was vacuumed yesterday.
         expect:
           category: modification
+          task: clean_living_room_floor
           plan: {valid: true, contains: [retrieve_cleaning_supplies, mop_floor, report_completion], omits: [vacuum_floor]}
           done: false
       - user: Yes, thanks.
@@ -740,6 +763,7 @@ cases:
       - user: Could you make three quesadillas? We have guests.
         expect:
           category: modification
+          task: bean_and_cheese_quesadilla
           plan: {valid: true, contains: [cook_quesadilla, prepare_tortilla, heat_beans]}
           done: false
 

@@ -20,7 +20,10 @@ from typing import Any
 
 from ..build import build
 from ..edit import Edit
+from ..domain import parse_call
 from ..nodes.llm import expected_answer
+from ..plan import Plan, check_plan
+from ..planner import PlanError, apply_edit
 from ..registry import default_registry
 from .base import Backend, Raw
 
@@ -129,21 +132,41 @@ class OracleLLM(Backend):
             return None
         plan = e.plan or {}
         in_base = {a for s in self.domain.tasks[base].steps for a in s.args if isinstance(a, str)}
-        remove = tuple(n for n in plan.get("omits", []) if n in self.domain.items and n in in_base)
-        add = tuple(n for n in plan.get("contains", []) if n in self.domain.items and n not in in_base)
-        return Edit(base, remove=remove, add=add)
+        omits = [n for n in plan.get("omits", []) if n in self.domain.items]
+        for name in plan.get("omits", []):  # an action to leave out: leave out what it makes
+            action = self.domain.actions.get(name)
+            omits += [k for k in action.produces if k in self.domain.items] if action else []
+        remove = tuple(dict.fromkeys(n for n in omits if n in in_base))
+        base_actions = {s.action for s in self.domain.tasks[base].steps}
+        wanted = [n for n in plan.get("contains", []) if n in self.domain.items]
+        for name in plan.get("contains", []):  # an action the base lacks: add what it makes
+            action = self.domain.actions.get(name)
+            if action and name not in base_actions:
+                wanted += [k for k in action.produces if k in self.domain.items][:1]
+        add = tuple(dict.fromkeys(n for n in wanted if n not in in_base))
+        kind = {n: self.domain.items[n].kind for n in (*remove, *add)}
+        swap = []  # an item left out and one of the same kind added: one swapped for the other
+        for old in remove:
+            new = next((n for n in add if kind[n] == kind[old] and n not in {b for _, b in swap}), None)
+            if new:
+                swap.append((old, new))
+        swapped = {x for pair in swap for x in pair}
+        return Edit(base, remove=tuple(n for n in remove if n not in swapped),
+                    add=tuple(n for n in add if n not in swapped), swap=tuple(swap))
 
     def _plan(self) -> dict[str, Any]:
-        from ..planner import apply_edit
-
         edit = self._edit()
         if edit is None:
             return {"sequence": []}
         try:
-            return apply_edit(edit, self.domain).as_json()
-        except Exception:  # the planner refused the expected edit: a perfect model could not do better
-            return {"sequence": [{"step": str(i), "action": s.text}
-                                 for i, s in enumerate(self.domain.tasks[edit.base_task].steps, 1)]}
+            plan = apply_edit(edit, self.domain)
+        except PlanError:  # the planner refused the expected edit: the base task's steps
+            plan = Plan([s.text for s in self.domain.tasks[edit.base_task].steps])
+        omitted = set((self.turn.expect.plan or {}).get("omits", [])) & set(self.domain.actions)
+        trimmed = Plan([s for s in plan.steps if parse_call(s)[0] not in omitted])
+        if omitted and check_plan(trimmed, self.domain).valid:  # "just mop": leave out whole actions
+            plan = trimmed
+        return {**plan.as_json(), **({"title": plan.title[:80]} if plan.title else {})}
 
     def _json(self, schema: dict[str, Any]) -> dict[str, Any]:
         if "base_task" in schema.get("properties", {}):
