@@ -213,9 +213,12 @@ class Planner:
         mapping, out = {old: new}, []
         for name, args in steps:
             changed = self._substitute(name, args, mapping)
-            if changed != args:
-                before, after = self.effects((name, args))[1], self.effects((name, changed))[1]
-                mapping.update({a: b for a, b in zip(sorted(before), sorted(after)) if a != b})
+            if changed != args:  # what it makes may be named after the argument: rename that downstream
+                params = self.domain.actions[name].params
+                before, after = (dict(zip((p.name for p in params), a)) for a in (args, changed))
+                for key in self.domain.actions[name].produces:
+                    if resolve_item_ref(key, before) != resolve_item_ref(key, after):
+                        mapping[resolve_item_ref(key, before)] = resolve_item_ref(key, after)
             out.append((name, changed))
         if out == steps:
             return None
