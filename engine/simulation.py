@@ -47,7 +47,6 @@ class Leftover:
     item: str
     amount: int
     made: int
-    used: int
 
 
 @dataclass
@@ -72,7 +71,6 @@ def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequenc
     """
     stock = {name: item.stock for name, item in items.items()}
     made: dict[str, int] = {}
-    used: dict[str, int] = {}
     last_maker: dict[str, int] = {}
     out = Run([])
     for number, call in enumerate(calls, 1):
@@ -88,18 +86,16 @@ def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequenc
             stock[item] = have - amount
         for item, amount in produces.items():
             stock[item] = stock.get(item, 0) + amount
-        for item in {*consumes, *produces}:  # a tool used and given back is neither made nor used
-            net = produces.get(item, 0) - consumes.get(item, 0)
+        for item in produces:  # a tool used and given back is not made
+            net = produces[item] - consumes.get(item, 0)
             if net > 0:
                 made[item] = made.get(item, 0) + net
                 last_maker[item] = number
-            elif net < 0:
-                used[item] = used.get(item, 0) - net
     kinds = set(use_up)
     for item, step in sorted(last_maker.items(), key=lambda pair: pair[1]):
-        extra = stock[item] - items[item].stock if item in items else 0
+        extra = stock[item] - items[item].stock
         if extra > 0 and items[item].kind in kinds:
-            out.leftovers.append(Leftover(step, item, extra, made[item], used.get(item, 0)))
+            out.leftovers.append(Leftover(step, item, extra, made[item]))
     out.stock = stock
     return out
 
@@ -108,7 +104,7 @@ def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequenc
 # Who makes and who uses an item
 
 
-def binding_for(action: Action, key: str, item: str, items: Mapping[str, Item]) -> dict[str, str] | None:
+def _binding(action: Action, key: str, item: str, items: Mapping[str, Item]) -> dict[str, str] | None:
     """Item-parameter values under which the effect key ``key`` of ``action`` names ``item`` (None: never)."""
     params = {p.name: p for p in action.params}
     if key.startswith("$") and not key.startswith("${"):
@@ -132,7 +128,7 @@ def _net(action: Action, section: str, item: str, items: Mapping[str, Item]) -> 
     mine, other = (action.produces, action.consumes) if section == "produces" else (action.consumes,
                                                                                       action.produces)
     for key in mine:
-        values = binding_for(action, key, item, items)
+        values = _binding(action, key, item, items)
         if values is None:
             continue
         if not any(_names(other_key, values) == item for other_key in other):
