@@ -462,14 +462,14 @@ def check_domain(doc: Document) -> list[ConfigError]:
         if isinstance(kind, str) and kind not in kinds:
             errors.append(doc.error(f"/plans/use_up/{index}", f"unknown item kind {kind!r}",
                                     did_you_mean(kind, kinds)))
-            unsound.add(kind)
 
     # Steps are checked against what is left once the errors above are set aside, so that one mistake
     # in an action or an item is not reported again at every step that uses it.
     usable_items = {name: item if item.kind in kinds else replace(item, kind=None)
                     for name, item in items.items()}
     usable_actions = {name: _usable(action, kinds, items) for name, action in actions.items()}
-    simulate = Simulation(usable_actions, usable_items, _strings(use_up), unsound)
+    known_use_up = tuple(kind for kind in _strings(use_up) if kind in kinds)
+    simulate = Simulation(usable_actions, usable_items, known_use_up, unsound)
     errors += _check_tasks(doc, _mapping(data.get("tasks")), usable_actions, usable_items, limits,
                            end_with, simulate)
     return errors
@@ -477,8 +477,8 @@ def check_domain(doc: Document) -> list[ConfigError]:
 
 @dataclass(frozen=True)
 class Simulation:
-    """What a known task is simulated against at load time; ``unsound`` names the items, actions and kinds
-    whose data is wrong (already reported), so that tasks using them are not simulated at all."""
+    """What a known task is simulated against at load time; ``unsound`` names the items and actions whose
+    data is wrong (already reported), so that tasks using them are not simulated at all."""
 
     actions: Mapping[str, Action | None]
     items: Mapping[str, Item]
@@ -487,9 +487,8 @@ class Simulation:
 
     def errors(self, doc: Document, base: str, texts: list[str]) -> list[ConfigError]:
         calls = [parse_call(text) for text in texts]
-        if self.unsound & set(self.use_up) or any(
-                name in self.unsound or any(i in self.unsound for i in self._items(name, args))
-                for name, args in calls):
+        if any(name in self.unsound or any(i in self.unsound for i in self._items(name, args))
+               for name, args in calls):
             return []
         from .simulation import flow_problems
 
