@@ -84,6 +84,13 @@ def check_cases(doc: Document, domain: Domain) -> list[ConfigError]:
                 if task not in domain.tasks:
                     errors.append(doc.error(f"{where}/{pointer}", f"unknown task '{task}'",
                                             did_you_mean(task, domain.tasks)))
+            example = (expect.get("plan") or {}).get("example")
+            if example:
+                from .plan import Plan, check_plan
+
+                errors += [doc.error(f"{where}/plan/example", f"the example plan is wrong: {problem}",
+                                     "fix the example (see `bt-action check-plan`)")
+                           for problem in check_plan(Plan(list(example)), domain).messages()]
             for key in ("contains", "omits"):
                 for k, name in enumerate((expect.get("plan") or {}).get(key, [])):
                     if name not in names:

@@ -155,6 +155,9 @@ class OracleLLM(Backend):
                     add=tuple(n for n in add if n not in swapped), swap=tuple(swap))
 
     def _plan(self) -> dict[str, Any]:
+        example = (self.turn.expect.plan or {}).get("example")
+        if example:
+            return Plan(list(example)).as_json()
         edit = self._edit()
         if edit is None:
             return {"sequence": []}

@@ -529,3 +529,29 @@ prompts:
       {% endfor %}
 
       Explain to the user what you will do, in 2 to 4 short sentences that are easy to say aloud. Start by saying that this is a new set of steps, describe the steps in plain words (no function names, brackets or step numbers), and end by asking whether that sounds good. Write only the words you will say.
+
+  # -- bt_action_plus: the LLM only names the edit; the planner writes the steps -------------------------
+  extract_edit:
+    description: >-
+      Which known task does the user want changed, and how (items removed, added, swapped, scaled)? JSON,
+      constrained to the domain's task ids and item names; the planner turns it into steps.
+    answer: json
+    user: |-
+      Known tasks (id: what it uses):
+      {% for t in domain.tasks %}
+      - {{ t.id }}: {{ t.steps | join("; ") }}
+      {% endfor %}
+
+      Conversation so far:
+      {{ history }}
+
+      The user wants one of the known tasks changed. Write the change as JSON:
+      - "base_task": the id of the known task to start from;
+      - "remove": items to leave out; "add": items to add;
+      - "swap": [{"old": item, "new": item}] for an item used instead of another;
+      - "scale": {item: factor} to make more or less of an item (2 = double, 0.5 = half; "*" for everything);
+      - "set": {item: count} for an exact number of an item.
+      Leave out the fields the user did not ask for. Use only ids and item names from your list.
+
+      Answer with JSON only, for example:
+      {"base_task": "some_task_id", "remove": ["some_item"], "scale": {"other_item": 2}}

@@ -1,0 +1,244 @@
+# yaml-language-server: $schema=../schemas/tree.schema.json
+#
+# bt_action_plus: our tree. The paper's decisions, in this order of trust:
+#  1. Catalogue grounding (no LLM call): a request that names a known task, an edit of one over known
+#     items, something the domain lacks or a quantity beyond its limits, or several tasks at once is
+#     decided deterministically. The parse is conservative: when it is unsure it abstains.
+#  2. Calibrated LLM checks (the paper's tree) for what grounding left open. A check that calibration
+#     found uninformative for the model in use is not asked: the tree asks the user instead
+#     (`when_uninformative`), so a coin flip never executes anything.
+#  3. Plans: the planner applies an edit (from grounding, or named by the LLM as JSON), so the plan is
+#     right by construction; LLM generation with the checker's feedback (a repair loop) is the fallback,
+#     and after the last attempt the robot says what could not be done.
+# The prompts are the paper tree's, so one calibration serves both trees.
+tree: bt_action_plus
+description: Catalogue guards first, calibrated checks, planner for modifications, generation + repair as fallback.
+prompts: prompts/bt_action.yaml
+blackboard:
+  plan: {description: A plan proposed to the user and awaiting confirmation (cleared once answered).}
+  capable: {description: Whether the capability check said the request is within the robot's abilities.}
+  edit: {description: "The intended edit of a known task (from grounding or the LLM), cleared every turn."}
+
+root:
+  type: selector
+  name: understand instruction
+  children:
+    - type: sequence
+      name: answer to proposal
+      children:
+        - {type: key_exists, name: plan proposed, key: plan}
+        - type: selector
+          name: accept or reject
+          children:
+            - type: sequence
+              name: accepted
+              children:
+                - {type: confirm, name: user agrees, prompt: user_agrees}
+                - {type: execute, name: execute new plan, plan: plan, category: modification}
+                - {type: unset_key, name: forget plan, key: plan}
+            - type: sequence
+              name: rejected
+              children:
+                - {type: unset_key, name: drop plan, key: plan}
+                - type: say
+                  name: ask for new request
+                  category: modification
+                  text: >-
+                    All right, I won't do that. What would you like instead?
+                - {type: await_user, name: wait after rejection}
+
+    - type: sequence
+      name: new request
+      children:
+        - {type: unset_key, name: forget last edit, key: edit}
+        - {type: ground_request, name: ground in catalogue, output: grounding}
+        - type: selector
+          name: decide
+          children:
+            - type: sequence
+              name: grounded clear
+              children:
+                - {type: catalogue_guard, name: names a known task, decides: clear, task: task}
+                - {type: execute, name: execute grounded task, task: task, category: clear}
+            - type: sequence
+              name: grounded modification
+              children:
+                - {type: catalogue_guard, name: names an edit, decides: modification, task: task, edit: edit}
+                - {type: subtree, name: propose grounded edit, ref: propose_edit}
+            - type: sequence
+              name: grounded infeasible
+              children:
+                - {type: catalogue_guard, name: names what is missing, decides: infeasible, reason: decline_reason}
+                - type: say
+                  name: decline grounded
+                  category: infeasible
+                  text: "I'm sorry, but I can't do that. {{ decline_reason }}"
+                - {type: await_user, name: wait after grounded decline}
+            - type: sequence
+              name: grounded ambiguous
+              children:
+                - {type: catalogue_guard, name: names several tasks, decides: ambiguous, candidates: candidates}
+                - {type: subtree, name: offer grounded candidates, ref: offer_candidates}
+            - {type: subtree, name: ask the model, ref: calibrated_checks}
+
+subtrees:
+  # The paper's checks, calibrated; where the model carries no signal, the tree asks the user.
+  calibrated_checks:
+    type: selector
+    name: calibrated checks
+    children:
+      - type: sequence
+        name: ambiguous
+        children:
+          - {type: llm_check, name: is ambiguous, prompt: ambiguity, yes_means: ambiguous,
+             when_uninformative: fail}
+          - {type: llm_text, name: follow-up question, prompt: follow_up, output: reply}
+          - {type: say, name: ask follow-up, text: "{{ reply }}", category: ambiguous}
+          - {type: await_user, name: wait for clarification}
+      - type: sequence
+        name: clear
+        children:
+          - {type: llm_check, name: is known task, prompt: known_task, yes_means: clear, when_uninformative: fail}
+          - {type: subtree, name: map to known task, ref: map_known_task}
+      - type: sequence
+        name: new plan
+        children:
+          - {type: llm_check, name: is physical request, prompt: physical_request,
+             yes_means: [clear, modification, infeasible], no_means: [fallback], when_uninformative: fail}
+          - {type: llm_check, name: is capable, prompt: capability, output: capable,
+             yes_means: [clear, modification], no_means: [infeasible], when_uninformative: fail}
+          - {type: llm_check, name: really needs new plan, prompt: needs_new_plan,
+             yes_means: modification, no_means: clear, when_uninformative: fail}
+          - {type: subtree, name: make new plan, ref: modification}
+      - type: selector
+        name: fallback
+        children:
+          - type: sequence
+            name: out of scope
+            children:
+              - {type: check_key, name: was not capable, key: capable, value: false}
+              - {type: llm_text, name: decline out of scope, prompt: out_of_scope, output: reply}
+              - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
+              - {type: await_user, name: wait after out of scope}
+          - type: sequence
+            name: ask the user
+            children:
+              - type: say
+                name: say what can be done
+                category: fallback
+                text: >-
+                  I'm not sure what you would like. I can do these: {% for t in domain.tasks %}{{ t.title
+                  }}{% if not loop.last %}, {% endif %}{% endfor %}. I can also change one of them for you.
+                  What would you like?
+              - {type: await_user, name: wait after asking}
+
+  map_known_task:
+    type: selector
+    name: known task mapping
+    children:
+      - type: sequence
+        name: one candidate
+        children:
+          - {type: knowno, name: knowno mapping, prompt: task_options, task: task, candidates: candidates}
+          - type: selector
+            name: as is or modified
+            children:
+              - type: sequence
+                name: as is
+                children:
+                  - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear, no_means: modification,
+                     when_uninformative: succeed}
+                  - {type: execute, name: execute known task, task: task, category: clear}
+              - {type: subtree, name: known but modified, ref: modification}
+      - {type: subtree, name: ask which task, ref: offer_candidates}
+
+  offer_candidates:
+    type: sequence
+    name: offer candidates
+    children:
+      - type: say
+        name: say candidates
+        category: ambiguous
+        text: >-
+          {% if candidates %}I found more than one thing that could fit. Which one do you mean?
+          {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {% endfor %}Or would you
+          like something else?{% else %}I couldn't quite understand your request. Could you tell me
+          a bit more about what you would like?{% endif %}
+      - {type: await_user, name: wait for choice}
+
+  modification:
+    type: selector
+    name: modification
+    children:
+      - type: sequence
+        name: infeasible
+        children:
+          - type: inverter
+            name: not feasible
+            children:
+              - {type: llm_check, name: is feasible, prompt: feasibility, reason: decline_reason,
+                 yes_means: [clear, modification], no_means: infeasible, when_uninformative: succeed}
+          - type: say
+            name: decline request
+            category: infeasible
+            text: "I'm sorry, but I can't do that. {{ decline_reason }}"
+          - {type: await_user, name: wait after decline}
+      - type: sequence
+        name: model names the edit
+        children:
+          - {type: plan_edit, name: plan named edit, prompt: extract_edit, edit: edit, output: plan}
+          - {type: subtree, name: propose named edit, ref: propose_checked_plan}
+      - type: sequence
+        name: model writes the plan
+        children:
+          - type: retry
+            name: repair until it checks
+            attempts: 3
+            children:
+              - type: sequence
+                name: write and check
+                children:
+                  - {type: llm_json, name: generate plan, prompt: generate_plan, schema: plan, output: plan}
+                  - {type: validate_plan, name: check new plan, plan: plan, errors: plan_errors}
+          - {type: subtree, name: propose written plan, ref: propose_checked_plan}
+      - type: sequence
+        name: give up
+        children:
+          - {type: unset_key, name: discard plan, key: plan}
+          - type: say
+            name: say what could not be done
+            category: modification
+            text: >-
+              I tried, but I could not put together steps that work{% if plan_errors %}: {{ plan_errors[0]
+              }}{% endif %}. Would you like something else?
+          - {type: await_user, name: wait after giving up}
+
+  # An edit from grounding: the planner writes the plan, the template explains it (no LLM call).
+  propose_edit:
+    type: sequence
+    name: propose edit
+    children:
+      - {type: plan_edit, name: plan grounded edit, edit: edit, output: plan}
+      - {type: validate_plan, name: check grounded plan, plan: plan, errors: plan_errors}
+      - type: say
+        name: explain grounded edit
+        category: modification
+        text: >-
+          This is a new set of steps: {{ task.title }}{% if edit.remove is defined %} without {{
+          edit.remove | join(" and ") | replace("_", " ") }}{% endif %}{% if edit.swap is defined %}{% for s in
+          edit.swap %} with {{ s.new | replace("_", " ") }} instead of {{ s.old | replace("_", " ") }}{% endfor
+          %}{% endif %}{% if edit.add is defined %} with {{ edit.add | join(" and ") | replace("_", " ") }} added{%
+          endif %}{% if edit.scale is defined %}{% for item, factor in edit.scale.items() %}, {{ "double" if
+          factor == 2 else "half" if factor == 0.5 else factor ~ " times" }} {{ "everything" if item == "*" else
+          item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.set is defined %}{% for item, n in
+          edit.set.items() %}, {{ n }} {{ item | replace("_", " ") }}{% endfor %}{% endif %}. Shall I go ahead?
+      - {type: await_user, name: wait for grounded confirmation}
+
+  propose_checked_plan:
+    type: sequence
+    name: propose checked plan
+    children:
+      - {type: validate_plan, name: check plan, plan: plan, errors: plan_errors}
+      - {type: llm_text, name: explain plan, prompt: explain_plan, output: reply}
+      - {type: say, name: say plan, text: "{{ reply }}", category: modification}
+      - {type: await_user, name: wait for confirmation}
