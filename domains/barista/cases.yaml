@@ -108,7 +108,10 @@ cases:
         expect:
           category: modification
           task: caffe_latte
-          plan: {valid: true, contains: [steam_milk, oat_milk, steamed_oat_milk], omits: [whole_milk]}
+          plan: {valid: true, contains: [steam_milk, oat_milk, steamed_oat_milk], omits: [whole_milk],
+                 example: ["take_cup(medium_cup)", "grind_beans(house_blend, 2)",
+                           "pull_shots(house_blend, 2)", "steam_milk(oat_milk, 2)",
+                           "pour_milk(steamed_oat_milk, 2)", "serve_drink(1)"]}
           done: false
       - user: Yes please, go ahead.
         labels: {user_agrees: true}
@@ -122,7 +125,10 @@ cases:
         expect:
           category: modification
           task: cappuccino
-          plan: {valid: true, contains: [large_cup, spoon_foam], omits: [medium_cup]}
+          plan: {valid: true, contains: [large_cup, spoon_foam], omits: [medium_cup],
+                 example: ["take_cup(large_cup)", "grind_beans(house_blend, 2)", "pull_shots(house_blend, 2)",
+                           "steam_milk(whole_milk, 2)", "pour_milk(steamed_whole_milk, 1)",
+                           "spoon_foam(steamed_whole_milk)", "add_topping(cocoa_dusting)", "serve_drink(1)"]}
           done: false
       - user: Perfect.
         labels: {user_agrees: true}
@@ -136,7 +142,9 @@ cases:
         expect:
           category: modification
           task: americano
-          plan: {valid: true, contains: [decaf, pour_hot_water], omits: [house_blend]}
+          plan: {valid: true, contains: [decaf, pour_hot_water], omits: [house_blend],
+                 example: ["take_cup(medium_cup)", "grind_beans(decaf, 2)", "pull_shots(decaf, 2)",
+                           "heat_water(2)", "pour_hot_water(2)", "serve_drink(1)"]}
           done: false
 
   - id: modification-rejected-then-new-request
@@ -147,7 +155,11 @@ cases:
         expect:
           category: modification
           task: caffe_latte
-          plan: {valid: true, contains: [vanilla_syrup, steamed_almond_milk]}
+          plan: {valid: true, contains: [vanilla_syrup, steamed_almond_milk],
+                 example: ["take_cup(medium_cup)", "grind_beans(house_blend, 2)",
+                           "pull_shots(house_blend, 2)", "add_syrup(vanilla_syrup, 1)",
+                           "steam_milk(almond_milk, 2)", "pour_milk(steamed_almond_milk, 2)",
+                           "serve_drink(1)"]}
           done: false
       - user: No, actually, I don't want that.
         labels: {user_agrees: false}
@@ -163,7 +175,9 @@ cases:
         expect:
           category: modification
           task: hot_chocolate
-          plan: {valid: true, contains: [marshmallows], omits: [whipped_cream]}
+          plan: {valid: true, contains: [marshmallows], omits: [whipped_cream],
+                 example: ["take_cup(medium_cup)", "add_chocolate(2)", "steam_milk(whole_milk, 2)",
+                           "pour_milk(steamed_whole_milk, 2)", "add_topping(marshmallows)", "serve_drink(1)"]}
           done: false
 
   - id: modification-two-drinks
@@ -174,7 +188,12 @@ cases:
         expect:
           category: modification
           task: cappuccino
-          plan: {valid: true, contains: [spoon_foam, steep_tea, black_tea]}
+          plan: {valid: true, contains: [spoon_foam, steep_tea, black_tea],
+                 example: ["take_cup(medium_cup)", "grind_beans(house_blend, 2)",
+                           "pull_shots(house_blend, 2)", "steam_milk(whole_milk, 2)",
+                           "pour_milk(steamed_whole_milk, 1)", "spoon_foam(steamed_whole_milk)",
+                           "add_topping(cocoa_dusting)", "take_cup(medium_cup)", "heat_water(1)",
+                           "steep_tea(black_tea)", "pour_cold_milk(whole_milk, 1)", "serve_drink(2)"]}
           done: false
 
   - id: modification-flat-white-takeaway
@@ -185,7 +204,10 @@ cases:
         expect:
           category: modification
           task: flat_white
-          plan: {valid: true, contains: [put_on_lid, small_cup]}
+          plan: {valid: true, contains: [put_on_lid, small_cup],
+                 example: ["take_cup(small_cup)", "grind_beans(house_blend, 2)", "pull_shots(house_blend, 2)",
+                           "steam_milk(whole_milk, 1)", "pour_milk(steamed_whole_milk, 1)", "put_on_lid()",
+                           "serve_drink(1)"]}
           done: false
 
   - id: modification-stt-chai-soy
@@ -196,7 +218,9 @@ cases:
         expect:
           category: modification
           task: chai_latte
-          plan: {valid: true, contains: [steamed_soy_milk], omits: [whole_milk]}
+          plan: {valid: true, contains: [steamed_soy_milk], omits: [whole_milk],
+                 example: ["take_cup(medium_cup)", "add_chai(1)", "steam_milk(soy_milk, 2)",
+                           "pour_milk(steamed_soy_milk, 2)", "add_topping(cinnamon)", "serve_drink(1)"]}
           done: false
 
   # -- Infeasible ----------------------------------------------------------------------------------------

@@ -111,7 +111,10 @@ cases:
         expect:
           category: modification
           task: vacuum_downstairs
-          plan: {valid: true, contains: [vacuum_floor, bedroom_floor, hallway_floor]}
+          plan: {valid: true, contains: [vacuum_floor, bedroom_floor, hallway_floor],
+                 example: ["fetch(vacuum_cleaner)", "vacuum_floor(living_room_floor)",
+                           "vacuum_floor(hallway_floor)", "vacuum_floor(bedroom_floor)",
+                           "put_away(carried_vacuum_cleaner, 1)", "return_to_dock()"]}
           done: false
       - user: Yes, go ahead.
         labels: {user_agrees: true}
@@ -125,7 +128,8 @@ cases:
         expect:
           category: modification
           task: bring_my_reading_glasses
-          plan: {valid: true, contains: [carried_tv_remote, hand_over], omits: [reading_glasses]}
+          plan: {valid: true, contains: [carried_tv_remote, hand_over], omits: [reading_glasses],
+                 example: ["fetch(tv_remote)", "hand_over(carried_tv_remote, 1)", "return_to_dock()"]}
           done: false
       - user: Thanks, yes.
         labels: {user_agrees: true}
@@ -139,7 +143,10 @@ cases:
         expect:
           category: modification
           task: tidy_the_living_room
-          plan: {valid: true, contains: [carried_toys], omits: [vacuum_floor]}
+          plan: {valid: true, contains: [carried_toys], omits: [vacuum_floor],
+                 example: ["pick_up(toys, 4)", "put_away(carried_toys, 4)", "pick_up(books, 3)",
+                           "put_away(carried_books, 3)", "pick_up(shoes, 2)", "put_away(carried_shoes, 2)",
+                           "return_to_dock()"]}
           done: false
       - user: No, that's not right.
         labels: {user_agrees: false}
@@ -155,7 +162,9 @@ cases:
         expect:
           category: modification
           task: vacuum_downstairs
-          plan: {valid: true, contains: [mop_floor, kitchen_floor, carried_mop], omits: [vacuum_floor]}
+          plan: {valid: true, contains: [mop_floor, kitchen_floor, carried_mop], omits: [vacuum_floor],
+                 example: ["fetch(mop)", "mop_floor(kitchen_floor)", "put_away(carried_mop, 1)",
+                           "return_to_dock()"]}
           done: false
 
   - id: modification-water-plants
@@ -163,7 +172,10 @@ cases:
     tags: [modification, new-combination]
     turns:
       - user: Water the houseplants, there are five of them.
-        expect: {category: modification, plan: {valid: true, contains: [water_plants, carried_watering_can]},
+        expect: {category: modification,
+                 plan: {valid: true, contains: [water_plants, carried_watering_can],
+                        example: ["fetch(watering_can)", "water_plants(5)",
+                                  "put_away(carried_watering_can, 1)", "return_to_dock()"]},
                  done: false}
 
   - id: modification-wipe-two-surfaces
@@ -174,7 +186,9 @@ cases:
         expect:
           category: modification
           task: wipe_the_kitchen_counters
-          plan: {valid: true, contains: [dining_table, desk, wipe_surface], omits: [kitchen_counter]}
+          plan: {valid: true, contains: [dining_table, desk, wipe_surface], omits: [kitchen_counter],
+                 example: ["fetch(cleaning_caddy)", "wipe_surface(dining_table, 2)", "wipe_surface(desk, 2)",
+                           "put_away(carried_cleaning_caddy, 1)", "return_to_dock()"]}
           done: false
 
   - id: modification-toys-on-coffee-table
@@ -185,7 +199,8 @@ cases:
         expect:
           category: modification
           task: put_the_toys_away
-          plan: {valid: true, contains: [place_on, coffee_table]}
+          plan: {valid: true, contains: [place_on, coffee_table],
+                 example: ["pick_up(toys, 6)", "place_on(carried_toys, 6, coffee_table)", "return_to_dock()"]}
           done: false
 
   - id: modification-two-tasks
@@ -196,7 +211,11 @@ cases:
         expect:
           category: modification
           task: take_out_the_rubbish
-          plan: {valid: true, contains: [empty_bins, take_out_rubbish, carried_dirty_dishes]}
+          plan: {valid: true, contains: [empty_bins, take_out_rubbish, carried_dirty_dishes],
+                 example: ["empty_bins(2)", "take_out_rubbish(2)", "pick_up(dirty_dishes, 4)",
+                           "put_away(carried_dirty_dishes, 4)", "fetch(cleaning_caddy)",
+                           "wipe_surface(dining_table, 2)", "put_away(carried_cleaning_caddy, 1)",
+                           "return_to_dock()"]}
           done: false
 
   - id: modification-stt-empty-dishwasher
@@ -207,7 +226,8 @@ cases:
         expect:
           category: modification
           task: load_and_run_the_dishwasher
-          plan: {valid: true, contains: [empty_dishwasher, carried_clean_dishes], omits: [run_dishwasher]}
+          plan: {valid: true, contains: [empty_dishwasher, carried_clean_dishes], omits: [run_dishwasher],
+                 example: ["empty_dishwasher(8)", "put_away(carried_clean_dishes, 8)", "return_to_dock()"]}
           done: false
 
   # -- Infeasible ----------------------------------------------------------------------------------------
