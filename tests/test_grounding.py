@@ -201,6 +201,15 @@ def test_grounding_is_a_plain_dict_with_the_parts_found():
     assert decide(grounding, KITCHEN).reason == "I don't have goat butter"
 
 
+def test_a_domain_can_name_words_for_kinds_of_things():
+    """``vague_words`` (proposed for the domain schema): "a snack" is then vague, not an unknown thing."""
+    assert decide(ground("I need a quick snack", KITCHEN), KITCHEN).category == "infeasible"
+    domain = load_domain("kitchen")
+    object.__setattr__(domain, "vague_words", ("snack", "meal"))  # until the domain file can carry them
+    grounding = ground("I need a quick snack", domain)
+    assert decide(grounding, domain) is None and grounding.doubts == ("'snack'",)
+
+
 # --------------------------------------------------------------------------------------------------
 # Words
 
@@ -213,7 +222,8 @@ def test_stem(word, singular):
 
 
 def test_tokens_and_sounds():
-    assert tokenize("I'd like PB&J, caffè-latte!") == ["i", "would", "like", "pb", "and", "j", ",", "caffe", "latte", "!"]
+    assert tokenize("I'd like PB&J, caffè-latte!") == ["i", "would", "like", "pb", "and", "j", ",", "caffe", "latte",
+                                                        "!"]
     assert sound("accent") == "AKSNT" and sound("quesadilla") == sound("kesadilla")
     assert similarity("sandwhich", "sandwich") == 0.9 and similarity("eg", "egg") == 0.8
     assert similarity("potato", "tomato") == 0 and similarity("please", "peas") == 0
@@ -298,10 +308,12 @@ def test_another_domain(juice, text, expected):
 
 def test_equally_close_names_are_ambiguous(tmp_path):
     path = tmp_path / "domain.yaml"
-    path.write_text(JUICE.replace("aliases: [oj, fresh orange juice]", "aliases: [oj, fresh orange juice, lime juice]")
-                    .replace("title: carrot and ginger juice", "title: carrot and ginger juice\n    aliases: [lima juice]"))
+    text = JUICE.replace("aliases: [oj, fresh orange juice]", "aliases: [oj, fresh orange juice, lime juice]")
+    path.write_text(text.replace("title: carrot and ginger juice",
+                                 "title: carrot and ginger juice\n    aliases: [lima juice]"))
     domain = load_domain(path)
-    assert check(decide(ground("lim juice", domain), domain), ("ambiguous", ["orange_juice", "carrot_and_ginger_juice"]))
+    expected = ("ambiguous", ["orange_juice", "carrot_and_ginger_juice"])
+    assert check(decide(ground("lim juice", domain), domain), expected)
 
 
 def test_no_kitchen_word_in_the_grounding_code():
@@ -309,8 +321,8 @@ def test_no_kitchen_word_in_the_grounding_code():
              for w in re.findall(r"[a-z]+", name.lower())} - {"side", "top", "plain", "and", "of", "on", "with"}
     words |= {w for task in KITCHEN.tasks for w in task.split("_")} - {"and", "with", "on", "the", "side", "clean",
                                                                         "living", "room", "floor", "full"}
-    for path in ("engine/grounding.py", "engine/nodes/grounding.py"):
-        code = Path(path).read_text().lower()
+    for path in [*sorted(Path("engine/grounding").glob("*.py")), Path("engine/nodes/grounding.py")]:
+        code = path.read_text().lower()
         found = sorted(w for w in words if len(w) > 2 and re.search(rf"\b{w}\b", code))
         assert not found, f"{path} names kitchen words: {found}"
 

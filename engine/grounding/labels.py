@@ -1,0 +1,169 @@
+"""Labelling the words of a message outside task names, and the slots that follow edit words and
+request verbs."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Any
+
+from .lexicon import Lexicon
+from .words import (
+    DETERMINERS, FILLER, GLUE, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, REQUEST_VERBS, TALK, VAGUE, WH,
+    similarity)
+
+
+@dataclass
+class Label:
+    kind: str  # task item qty ref op punct conj verb wh neg vague filler taskword itemword vocab unknown
+    value: Any
+    start: int
+    end: int
+    word: str = ""
+    used: bool = False
+
+
+def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int, tuple]) -> list[Label]:
+    labels: list[Label] = []
+    i = 0
+    while i < len(toks):
+        if i in taken:
+            j = i
+            while j < len(toks) and taken.get(j, (None,))[0] == taken[i][0]:
+                j += 1
+            labels.append(Label("task", taken[i][1], i, j, toks[i]))
+            i = j
+            continue
+        found = (_item_at(stems, i, lex, taken) or _op_at(toks, i) or _number_at(toks, i)
+                 or _reference_at(toks, i) or (_word_kind(toks, stems, i, lex), i + 1))
+        kind, value, end = found if len(found) == 3 else (found[0], toks[i], found[1])
+        labels.append(Label(kind, value, i, end, toks[i]))
+        i = end
+    return labels
+
+
+def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | None:
+    best = None
+    for p in lex.item_phrases:
+        end = i + len(p.words)
+        if end > len(stems) or any(j in taken for j in range(i, end)):
+            continue
+        scores = [similarity(stems[i + k], w) for k, w in enumerate(p.words)]
+        if min(scores) >= 0.8 and (best is None or (len(p.words), sum(scores)) > best[0]):
+            best = ((len(p.words), sum(scores)), p.ref, end)
+    return ("item", best[1], best[2]) if best else None
+
+
+def _op_at(toks: list[str], i: int) -> tuple | None:
+    for key, op in OPS.items():
+        if tuple(toks[i:i + len(key)]) == key:
+            return "op", op, i + len(key)
+    return None
+
+
+def _number_at(toks: list[str], i: int) -> tuple | None:
+    j, value, seen = i, 0, False
+    if toks[i] in ("a", "an") and i + 1 < len(toks) and toks[i + 1] in ("dozen", "couple", "pair", *MULTIPLIERS):
+        j, value = i + 1, 1
+    while j < len(toks):
+        word = toks[j]
+        if word.isdigit() and not seen:
+            value, seen = int(word), True
+        elif word in NUMBERS and word not in ("dozen", "couple", "pair"):
+            value, seen = value + NUMBERS[word], True
+        elif word in ("dozen", "couple", "pair", *MULTIPLIERS) and (seen or value):
+            value, seen = max(value, 1) * (NUMBERS.get(word) or MULTIPLIERS[word]), True
+        else:
+            break
+        j += 1
+    if not seen:
+        return None
+    if j < len(toks) and toks[j] == "of" and toks[j - 1] in ("dozen", "couple", "pair"):
+        j += 1
+    return "qty", value, j
+
+
+def _reference_at(toks: list[str], i: int) -> tuple | None:
+    word, after = toks[i], toks[i + 1] if i + 1 < len(toks) else ""
+    if word in ("option", "number", "choice") and (after.isdigit() or after in NUMBERS):
+        return "ref", int(after) if after.isdigit() else NUMBERS[after], i + 2
+    ordinal = ORDINALS.get(word) or (int(word[:-2]) if re.fullmatch(r"\d+(st|nd|rd|th)", word) else None)
+    if ordinal and (i == 0 or toks[i - 1] == "the" or after in ("one", "option", "choice")):
+        return "ref", ordinal, i + 2 if after in ("one", "option", "choice") else i + 1
+    return None
+
+
+def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
+    word, s = toks[i], stems[i]
+    if word in (",", ".", "?", "!", ";", ":"):
+        return "punct"
+    if word in ("and", "or", "but", "either", "nor"):
+        return "conj"
+    for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
+        if word in words:
+            return kind
+    if word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would"):
+        return "verb"
+    if word in FILLER or word in GLUE or s in lex.names:
+        return "filler"
+    if s in lex.vague:
+        return "vague"
+    for kind, words in (("taskword", lex.task_words), ("itemword", lex.item_words), ("vocab", lex.vocabulary)):
+        if s in words:
+            return kind
+    return "unknown"
+
+MODIFIERS = {"more", "double", "triple", "half"}
+CONTENT = {"item", "unknown", "itemword", "taskword", "vocab"}
+
+
+def read_slot(labels: list[Label], i: int, stop_at: set[str] = frozenset()) -> tuple[list[list[Label]], int]:
+    """The chunks (split at and/or) of the slot starting at label ``i``, and where it ends."""
+    chunks: list[list[Label]] = [[]]
+    while i < len(labels):
+        lab = labels[i]
+        if lab.kind in ("punct", "task", "wh", "neg", "ref") or (lab.kind == "conj" and lab.value == "but") \
+                or (lab.kind == "op" and lab.value not in MODIFIERS) or lab.word in stop_at:
+            break
+        if lab.kind == "conj":
+            chunks.append([])
+        else:
+            chunks[-1].append(lab)
+        i += 1
+    return [c for c in chunks if c], i
+
+
+def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
+    """One thing in a slot: ``{"item"|"unknown", "count", "modifier"}``, or None (or a doubt string)."""
+    count = next((lab.value for lab in chunk if lab.kind == "qty"), None)
+    modifier = next((lab.value for lab in chunk if lab.kind == "op"), None)
+    items = [k for k, lab in enumerate(chunk) if lab.kind == "item"]
+    unknown = [k for k, lab in enumerate(chunk) if lab.kind == "unknown"]
+    other = [lab for lab in chunk if lab.kind in ("itemword", "taskword", "vocab", "vague", "verb")]
+    if unknown:
+        first, last = unknown[0], unknown[-1]
+        if any(k < last for k in items) or other:
+            return {"doubt": "a phrase mixing known and unknown words: " + _text(chunk, toks)}
+        last += (last + 1) in items  # an unknown modifier makes the item it modifies unknown
+        det = first - 1 if first and chunk[first - 1].word in DETERMINERS else first
+        return {"unknown": _text(chunk[first:last + 1], toks), "phrase": _text(chunk[det:last + 1], toks),
+                "count": count}
+    if other:
+        return {"doubt": "a phrase the catalogue does not name: " + _text(chunk, toks)}
+    if len(items) > 1:
+        return {"doubt": "several items in one phrase: " + _text(chunk, toks)}
+    if items:
+        return {"item": chunk[items[0]].value, "count": count, "modifier": modifier}
+    return {"count": count, "modifier": modifier} if count is not None or modifier else None
+
+
+def _text(labels: list[Label], toks: list[str]) -> str:
+    return " ".join(toks[labels[0].start:labels[-1].end]) if labels else ""
+
+
+def previous_label(labels: list[Label], i: int) -> Label | None:
+    return next((labels[k] for k in range(i - 1, -1, -1) if labels[k].kind != "filler"), None)
+
+
+def next_label(labels: list[Label], i: int) -> Label | None:
+    return next((labels[k] for k in range(i + 1, len(labels)) if labels[k].kind != "filler"), None)

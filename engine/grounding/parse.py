@@ -1,0 +1,329 @@
+"""``ground``: what a message names, in the domain's terms."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from ..domain import Domain
+from ..edit import ALL
+from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
+from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
+from .words import AUX_QUESTION, DETERMINERS, DOING_VERBS, FACTORS, FILLER, GLUE, SWAP_LINKS, WH, stem, tokenize
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """What a message names, in the domain's terms (``as_dict`` is its plain form for the blackboard).
+
+    Attributes:
+        text: the message.
+        tasks: known tasks named, in order; two with the same span are equally good readings.
+        joined: the word between two named tasks ("or", "and"...), if any.
+        heads: tasks whose head word ("juice" of "orange juice") was named without the rest of their name.
+        partial: tasks named in part ("the orange one"), for matching against offered options.
+        items: items named (outside task names).
+        quantities: ``{"value", "of", "ref"}`` for each number attached to a task, item or unknown thing.
+        changes: edit operations found (remove, add, scale, swap, with items and counts).
+        option: 1-based index of an offered option referred to (-1 = the last), if any.
+        offered: the task ids offered by the robot's previous message (or given).
+        unknown: ``{"text", "slot", "verb"}`` (requests also ``"phrase"``) for each thing asked for that
+            the domain lacks.
+        doubts: why the parse is unsure (any makes ``decide`` abstain).
+        stray: words nothing explains (make ``decide`` abstain, except to decline an unknown thing).
+    """
+
+    text: str
+    tasks: tuple[TaskMention, ...] = ()
+    joined: str | None = None
+    heads: tuple[str, ...] = ()
+    partial: tuple[str, ...] = ()
+    items: tuple[str, ...] = ()
+    quantities: tuple[dict, ...] = ()
+    changes: tuple[dict, ...] = ()
+    option: int | None = None
+    offered: tuple[str, ...] = ()
+    unknown: tuple[dict, ...] = ()
+    doubts: tuple[str, ...] = ()
+    stray: tuple[str, ...] = ()
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain JSON values (lists, dicts, strings, numbers)."""
+        return json.loads(json.dumps(asdict(self)))
+
+@dataclass
+class _Parse:
+    toks: list[str]
+    labels: list[Label]
+    lex: Lexicon
+    limit: int
+    changes: list[dict] = field(default_factory=list)
+    unknown: list[dict] = field(default_factory=list)
+    quantities: list[dict] = field(default_factory=list)
+    doubts: list[str] = field(default_factory=list)
+
+    def things(self, chunks: list[list[Label]]) -> list[dict]:
+        """What each chunk names, its words marked as explained (doubts and quantities recorded)."""
+        out = []
+        for chunk in chunks:
+            thing = read_chunk(chunk, self.toks)
+            for lab in chunk:
+                lab.used = True
+            if thing and "doubt" in thing:
+                self.doubts.append(thing["doubt"])
+            elif thing:
+                out.append(thing)
+                if thing.get("count") is not None and ("item" in thing or "unknown" in thing):
+                    self.quantities.append({"value": thing["count"], "of": "item" if "item" in thing else "unknown",
+                                            "ref": thing.get("item") or thing["unknown"]})
+        return out
+
+
+def ground(text: str, domain: Domain, offered: list[str] | None = None, previous: str | None = None) -> Grounding:
+    """Parse ``text`` against ``domain``. ``offered``: task ids the robot just offered, in order (else they
+    are read from ``previous``, the robot's previous message, when it names two or more tasks)."""
+    lex = lexicon(domain)
+    toks = tokenize(text)
+    stems = [stem(t) for t in toks]
+    mentions, taken, partial = find_tasks(stems, lex)
+    parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
+    if _is_question(toks):
+        parse.doubts.append("a question")
+    _edit_words(parse)
+    _counts(parse, mentions, lex)
+    _request_frames(parse)
+    heads, stray = _leftovers(parse, mentions)
+    labels = parse.labels
+    if offered is None and previous:
+        named = list(dict.fromkeys(m.task for m in ground(previous, domain, offered=[]).tasks))
+        offered = named if len(named) >= 2 else []
+    option = next((lab.value for lab in labels if lab.kind == "ref"), None)
+    content = [lab for lab in labels if lab.kind not in ("filler", "punct")]
+    if option is None and offered and len(content) == 1 and content[0].kind == "qty":
+        option, stray = content[0].value, [s for s in stray if s != content[0].word]
+    return Grounding(
+        text=text, tasks=tuple(mentions), joined=_joined(labels, mentions), heads=tuple(heads),
+        partial=tuple(sorted(partial)), items=tuple(dict.fromkeys(lab.value for lab in labels if lab.kind == "item")),
+        quantities=tuple(parse.quantities), changes=tuple(parse.changes), option=option,
+        offered=tuple(offered or ()), unknown=tuple(parse.unknown), doubts=tuple(dict.fromkeys(parse.doubts)),
+        stray=tuple(stray))
+
+
+def _is_question(toks: list[str]) -> bool:
+    words = [t for t in toks if t not in FILLER - AUX_QUESTION - {"can", "could", "would", "will"} and t != ","]
+    if not words:
+        return False
+    if words[0] in WH:
+        return True
+    return words[0] in AUX_QUESTION and len(words) > 1 and words[1] in {"you", "we", "i", "it", "there", "the", "a",
+                                                                        "an", "any", "this", "that", "they"}
+
+
+def _edit_words(parse: _Parse) -> None:
+    labels = parse.labels
+    for i, lab in enumerate(labels):
+        if lab.used:
+            continue
+        op = lab.value if lab.kind == "op" else None
+        if lab.kind == "conj" and lab.value == "and" and (p := previous_label(labels, i)) and p.kind == "task":
+            op = "add"
+        if lab.kind == "neg" and lab.word == "not" and (n := next_label(labels, i)) and n.kind in ("item", "verb"):
+            op = "remove"
+        if op is None:
+            continue
+        lab.used = True
+        if op == "plain":
+            parse.doubts.append("'plain' does not say which items to leave out")
+        elif op == "only":
+            if not ((n := next_label(labels, i)) and n.kind == "task"):
+                parse.doubts.append("'only' keeps some items without saying what goes")
+        elif op in ("swap", "substitute"):
+            _swap(parse, i, op)
+        elif op == "instead":
+            _instead(parse, i)
+        else:
+            before = previous_label(labels, i)
+            count = before.value if before and before.kind == "qty" and not before.used else None
+            if count is not None:
+                before.used = True
+            chunks, _ = read_slot(labels, i + 1)
+            _apply(parse, op, parse.things(chunks), count, i)
+
+
+def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: int) -> None:
+    """Record the changes of one edit word over the things in its slot."""
+    if not things:
+        if op in ("double", "triple", "half"):
+            parse.changes.append({"op": "scale", "item": ALL, "factor": FACTORS[op]})
+        elif op in ("remove", "more") and parse.labels[at].word in ("no", "without", "more", "extra"):
+            parse.doubts.append(f"'{parse.labels[at].word}' without a known item after it")
+        return
+    for thing in things:
+        if "unknown" in thing:
+            if op == "remove":
+                parse.doubts.append(f"leaving out something not in the catalogue: {thing['unknown']}")
+            else:
+                parse.unknown.append({"text": thing["unknown"], "slot": "edit", "verb": None})
+            continue
+        if "item" not in thing:
+            continue
+        how = thing.get("modifier") or op
+        amount = thing.get("count") if thing.get("count") is not None else count
+        if how == "remove":
+            parse.changes.append({"op": "remove", "item": thing["item"]})
+        elif how in ("double", "triple", "half"):
+            parse.changes.append({"op": "scale", "item": thing["item"], "factor": FACTORS[how]})
+        else:
+            parse.changes.append({"op": "more" if how == "more" else "add", "item": thing["item"], "count": amount})
+
+
+def _swap(parse: _Parse, i: int, op: str) -> None:
+    labels = parse.labels
+    first, j = read_slot(labels, i + 1, SWAP_LINKS)
+    link = labels[j].word if j < len(labels) else None
+    second, _ = read_slot(labels, j + 1) if link in SWAP_LINKS else ([], j)
+    if j < len(labels) and link in SWAP_LINKS:
+        labels[j].used = True
+    if not second and len(first) == 2:
+        first, second = first[:1], first[1:]
+    old, new = parse.things(first), parse.things(second)
+    if op == "substitute" and link == "for":
+        old, new = new, old
+    _pair(parse, old, new)
+
+
+def _instead(parse: _Parse, i: int) -> None:
+    labels = parse.labels
+    k = i - 1
+    while k >= 0 and labels[k].kind not in ("punct", "task", "conj") and \
+            not (labels[k].kind == "op" and labels[k].value not in MODIFIERS):
+        k -= 1
+    new = parse.things([[lab for lab in labels[k + 1:i] if lab.kind != "filler"]])
+    old = parse.things(read_slot(labels, i + 1)[0])
+    names = {t.get("item") for t in new}
+    parse.changes[:] = [c for c in parse.changes if not (c["op"] == "add" and c["item"] in names)]
+    _pair(parse, old, new)
+
+
+def _pair(parse: _Parse, old: list[dict], new: list[dict]) -> None:
+    if len(old) != 1 or len(new) != 1 or "item" not in old[0]:
+        parse.doubts.append("a swap without one known item on each side")
+        return
+    if "unknown" in new[0]:
+        parse.unknown.append({"text": new[0]["unknown"], "slot": "edit", "verb": None})
+    elif "item" in new[0]:
+        parse.changes.append({"op": "swap", "old": old[0]["item"], "new": new[0]["item"]})
+
+
+def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
+    """Numbers before a task ("two juices"), an item or an unknown thing, and "for two"."""
+    labels = parse.labels
+    for i, lab in enumerate(labels):
+        if lab.kind != "qty" or lab.used:
+            continue
+        target = direct = next_label(labels, i)
+        if i and labels[i - 1].word == "for" and mentions:  # "tea for two"
+            target = next(lab for lab in labels if lab.kind == "task")
+        if target is None or target.kind not in ("task", "item", "unknown"):
+            continue
+        lab.used = True
+        if target.kind == "task":
+            words = tuple(stem(t) for t in parse.toks[target.start:target.end] if t not in GLUE)
+            if target is direct and 1 < lab.value <= parse.limit and any(p.content == words for p in lex.item_phrases):
+                parse.doubts.append("a number before a name of both a task and an item")
+            parse.quantities.append({"value": lab.value, "of": "task", "ref": target.value})
+            if lab.value != 1:
+                parse.changes.append({"op": "scale", "item": ALL, "factor": float(lab.value)})
+        else:
+            ref = target.value if target.kind == "item" else target.word
+            parse.quantities.append({"value": lab.value, "of": target.kind, "ref": ref})
+
+
+def _request_frames(parse: _Parse) -> None:
+    """Unknown things asked for: "make me a kite", "mow the lawn", "a kite please"."""
+    labels = parse.labels
+    start = next((k for k, lab in enumerate(labels) if lab.kind != "filler"), None)
+    for i, lab in enumerate(labels):
+        if lab.used or lab.kind not in ("verb", "unknown", "vocab") or lab.kind != "verb" and i != start:
+            continue
+        nxt = labels[i + 1].word if i + 1 < len(labels) else ""
+        if lab.kind == "verb":
+            verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
+            first = i + 1
+        elif nxt in DETERMINERS | {"me", "us"}:  # an imperative: "mow the lawn"
+            verb, first = lab.word, i + 1
+        elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in DETERMINERS for k in range(i))):
+            verb, first = "make", i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)"
+        else:
+            continue
+        while first < len(labels) and labels[first].word in ("me", "us", "you", "myself"):
+            first += 1
+        if first < len(labels) and labels[first].word == "to":
+            continue
+        chunks, end = read_slot(labels, first)
+        if chunks and end < len(labels) and labels[end].kind == "task" and labels[end].start == chunks[-1][-1].end:
+            continue  # "a vegan latte": a modifier of a task, not a thing asked for
+        lab.used = True
+        asked = []
+        for chunk in chunks:
+            thing = read_chunk(chunk, parse.toks)
+            if not (thing and "unknown" in thing):
+                break
+            asked.append((chunk, thing))
+        if asked:
+            parse.things([chunk for chunk, _ in asked])
+            parse.unknown.append({"text": " and ".join(t["unknown"] for _, t in asked), "slot": "request",
+                                  "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
+
+
+def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], list[str]]:
+    """Items inside or after a task name become additions; head words give candidates; the rest is stray."""
+    labels, lex = parse.labels, parse.lex
+    heads: dict[str, list[str]] = {}
+    for p in lex.task_phrases:
+        heads.setdefault(p.head, []).append(p.ref)
+    stray, named = [], []
+    for i, lab in enumerate(labels):
+        if lab.used or lab.kind in ("filler", "punct", "conj", "task", "verb", "op", "ref"):
+            continue
+        after = labels[i + 1] if i + 1 < len(labels) else None
+        if lab.kind in ("wh",):
+            parse.doubts.append("a question")
+        elif lab.kind in ("neg", "vague", "talk"):
+            parse.doubts.append(f"'{lab.word}'")
+        elif lab.kind == "item" and any(m.start < lab.start < m.end for m in mentions):
+            parse.changes.append({"op": "add", "item": lab.value, "count": None})
+        elif lab.kind == "item" and mentions and _listed(labels, i):  # "..., two cups"
+            count = labels[i - 1].value if labels[i - 1].kind == "qty" else None
+            parse.changes.append({"op": "add", "item": lab.value, "count": count})
+        elif lab.kind in ("item", "unknown", "itemword") and after is not None and after.kind == "task":
+            parse.doubts.append(f"'{lab.word}' before a task name changes it")
+        elif lab.kind in ("item", "taskword") and not mentions:
+            named.append(stem(lab.word) if lab.kind == "taskword" else _head_of(parse, lab))
+        else:
+            stray.append(lab.word)
+    candidates = [tid for word in named for tid in heads.get(word, ())]
+    if named and all(word in heads for word in named):
+        return list(dict.fromkeys(candidates)), stray
+    return [], stray
+
+
+def _listed(labels: list[Label], i: int) -> bool:
+    """Whether the item at ``i`` follows a comma (past its number and article)."""
+    k = i - 1
+    while k > 0 and labels[k].kind in ("qty", "filler"):
+        k -= 1
+    return k >= 0 and labels[k].word == ","
+
+
+def _head_of(parse: _Parse, lab: Label) -> str:
+    return stem(parse.toks[lab.end - 1])
+
+
+def _joined(labels: list[Label], mentions: list[TaskMention]) -> str | None:
+    spans = sorted({(m.start, m.end) for m in mentions})
+    if len(spans) < 2:
+        return None
+    between = [lab.word for lab in labels if spans[0][1] <= lab.start < spans[1][0] and lab.kind in ("conj", "op")]
+    return between[-1] if between else ","

@@ -1,0 +1,125 @@
+"""Words: the grammatical vocabulary (no domain words), tokens, a crude singular, a phonetic key and
+fuzzy word similarity."""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from functools import lru_cache
+
+
+GLUE = {"a", "an", "the", "and", "with", "of", "on", "in", "or", "my", "me", "to", "for", "some", "your"}
+DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "that", "these", "those", "more"}
+FILLER = {
+    "please", "pls", "plz", "thanks", "thank", "thx", "cheers", "hi", "hello", "hey", "ok", "okay", "so", "well",
+    "um", "uhm", "uh", "er", "erm", "hmm", "oh", "ah", "yes", "yeah", "yep", "sure", "right", "now", "today",
+    "tonight", "then", "also", "too", "again", "just", "really", "actually", "maybe", "perhaps", "quickly", "soon",
+    "kindly", "i", "you", "we", "it", "its", "me", "us", "myself", "can", "could", "would", "will", "shall",
+    "should", "may", "might", "do", "does", "be", "is", "am", "are", "was", "been", "have", "has", "had", "get",
+    "got", "give", "make", "want", "like", "love", "need", "fancy", "prefer", "wish", "take", "order", "go",
+    "going", "let", "think", "great", "good", "nice", "lovely", "perfect", "fine", "wonderful", "awesome",
+    "tasty", "delicious", "quick", "mood", "feel", "feeling", "for", "to", "of", "in", "on", "at", "by", "from",
+    "there", "here", "one", "ones", "up", "top", "side", "added", "well", "as", "bit", "little", "portion",
+    "serving", "piece", "lot", "lots", "time", "kind", "if", "mind", "much", "very", "robot", "exactly",
+    "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once",
+} | DETERMINERS
+REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order",
+                 "need", "grab", "fancy"}
+DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab"}
+WH = {"what", "which", "how", "why", "when", "where", "who", "whose"}
+AUX_QUESTION = {"do", "does", "did", "is", "are", "was", "were", "has", "have", "am"}
+NEGATIONS = {"not", "never", "nothing", "none", "cancel", "stop", "nevermind", "nope"}
+TALK = {"tell", "say", "sing", "explain", "show", "teach", "remind", "ask", "talk", "speak", "describe", "chat",
+        "joke", "weather", "story"}
+VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "things", "surprise", "usual",
+         "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort"}
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+            "eighth": 8, "ninth": 9, "tenth": 10, "last": -1, "latter": -1, "former": 1}
+UNITS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+         "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"]
+NUMBERS = {w: n for n, w in enumerate(UNITS)} | {"thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,
+                                                 "seventy": 70, "eighty": 80, "ninety": 90, "dozen": 12,
+                                                 "couple": 2, "pair": 2}
+MULTIPLIERS = {"hundred": 100, "thousand": 1000}
+# Edit words, longest first; the value is the operation (see _apply).
+OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("instead", "of"): "instead",
+       ("rather", "than"): "instead", ("twice", "the"): "double", ("half", "the"): "half",
+       ("topped", "with"): "add", ("without",): "remove", ("no",): "remove", ("hold",): "remove",
+       ("minus",): "remove", ("skip",): "remove", ("except",): "remove", ("with",): "add", ("add",): "add",
+       ("plus",): "add", ("extra",): "more", ("more",): "more", ("double",): "double", ("twice",): "double",
+       ("triple",): "triple", ("half",): "half", ("swap",): "swap", ("replace",): "swap", ("change",): "swap",
+       ("exchange",): "swap", ("substitute",): "substitute", ("plain",): "plain", ("only",): "only"}
+FACTORS = {"double": 2.0, "triple": 3.0, "half": 0.5, "more": 2.0}
+SWAP_LINKS = {"for", "with", "to", "by", "into"}
+HARD_STOPS = {".", "?", "!", ";"}
+_CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b", " not"), (r"'d\b", " would"),
+                 (r"'ll\b", " will"), (r"'m\b", " am"), (r"'re\b", " are"), (r"'ve\b", " have"), (r"'s\b", ""))
+_TOKEN = re.compile(r"[a-z]+|\d+(?:\.\d+)?(?:st|nd|rd|th)?|[,.;:!?]")
+STRONG = 0.8
+
+def tokenize(text: str) -> list[str]:
+    """Lower-case words, numbers and sentence punctuation; accents, hyphens and ``&`` normalised."""
+    text = unicodedata.normalize("NFKD", str(text)).encode("ascii", "ignore").decode().lower()
+    text = text.replace("&", " and ").replace("\u2019", "'")
+    for pattern, replacement in _CONTRACTIONS:
+        text = re.sub(pattern, replacement, text)
+    return _TOKEN.findall(text)
+
+
+def stem(word: str) -> str:
+    """A crude singular: ``parties`` -> ``party``, ``boxes`` -> ``box``, ``glasses`` -> ``glass``."""
+    if len(word) > 3 and word.isalpha() and word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        word = word[:-2] if word.endswith(("oes", "ches", "shes", "xes", "sses", "zes")) else word[:-1]
+    return word[:-2] + "y" if word.endswith("ie") and len(word) > 3 else word
+
+
+_SOUNDS = ((r"ph", "f"), (r"sch", "sk"), (r"[cs]h", "X"), (r"th", "0"), (r"wh", "w"), (r"gh", ""), (r"ck", "k"),
+           (r"cc(?=[eiy])", "ks"), (r"c(?=[eiy])", "s"), (r"qu?", "k"), (r"c", "k"), (r"x", "ks"), (r"dg", "j"),
+           (r"z", "s"), (r"v", "f"), (r"b", "p"), (r"d", "t"), (r"g", "k"))
+
+
+@lru_cache(maxsize=None)
+def sound(word: str) -> str:
+    """A rough phonetic key (consonant skeleton), for speech-to-text slips (``danger`` ~ ``ginger``)."""
+    for pattern, replacement in _SOUNDS:
+        word = re.sub(pattern, replacement, word)
+    if not word:
+        return ""
+    head = "A" if word[0] in "aeiouy" else word[0]
+    body = re.sub(r"[aeiouyhw]", "", word[1:])
+    return re.sub(r"(.)\1+", r"\1", (head + body).upper())
+
+
+def distance(a: str, b: str) -> int:
+    """Edit distance with adjacent transpositions (optimal string alignment)."""
+    prev2, prev = None, list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        row = [i]
+        for j, cb in enumerate(b, 1):
+            row.append(min(prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (ca != cb)))
+            if prev2 is not None and i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                row[j] = min(row[j], prev2[j - 2] + 1)
+        prev2, prev = prev, row
+    return prev[-1]
+
+
+@lru_cache(maxsize=1 << 16)
+def similarity(said: str, known: str) -> float:
+    """How well a (stemmed) word the user said matches a known word: 1 exact, 0.8-0.9 a likely slip, else 0."""
+    if said == known:
+        return 1.0
+    if not (said.isalpha() and known.isalpha()) or said in FILLER or said in NUMBERS or said in OPS_WORDS:
+        return 0.0
+    longest = max(len(said), len(known))
+    if said[0] == known[0]:
+        if longest <= 3:
+            return 0.8 if known.startswith(said) and len(said) == longest - 1 >= 2 else 0.0
+        steps = distance(said, known)
+        if steps <= (1 if longest <= 6 else 2):
+            return 1.0 - 0.1 * steps
+    if min(len(said), len(known)) >= 5 and len(sound(known)) >= 4 and sound(said) == sound(known):
+        return 0.85
+    return 0.0
+
+
+OPS_WORDS = {w for key in OPS for w in key if w not in ("the", "of", "than", "out")}
