@@ -433,3 +433,26 @@ def test_unsure_grounding_lets_the_rest_of_the_tree_decide(tmp_path):
     assert s.blackboard_values()["grounding"]["decision"] is None
     assert {g["decision"] for g in _notes(reply, "catalogue_guard")} == {None}
     assert _notes(reply, "ground_request")[0]["doubts"] == ["a question"]
+
+
+def test_a_grounded_edit_is_planned_and_executed(tmp_path):
+    from engine.llm.scripted import ScriptedLLM
+    from engine.session import Session
+
+    path = tmp_path / "edit.yaml"
+    path.write_text("""\
+tree: grounded_edit
+root:
+  type: sequence
+  children:
+    - {type: ground_request}
+    - {type: catalogue_guard, decides: modification}
+    - {type: plan_edit}
+    - {type: execute, plan: plan, category: modification}
+""")
+    executor = Recorder()
+    s = Session(path, "kitchen", ScriptedLLM({}), executor=executor)
+    reply = s.send("full English, hold the beans")
+    assert reply.done and reply.llm_calls == 0
+    steps = [step["action"] for step in reply.plan["sequence"]]
+    assert not any("beans" in step for step in steps) and "serve()" in steps

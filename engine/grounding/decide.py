@@ -25,6 +25,7 @@ class Decision:
         return {"category": self.category, "task": self.task, "edit": self.edit.as_dict() if self.edit else None,
                 "candidates": list(self.candidates), "reason": self.reason}
 
+
 def decide(grounding: Grounding, domain: Domain) -> Decision | None:
     """The category grounding is sure of, or None (the LLM nodes decide)."""
     g = grounding

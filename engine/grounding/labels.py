@@ -15,6 +15,8 @@ from .words import (
 
 @dataclass
 class Label:
+    """One word (or a name, number or edit phrase) of the message and what it is."""
+
     kind: str  # task item qty ref op punct conj verb wh neg vague filler taskword itemword vocab unknown
     value: Any
     start: int
@@ -24,6 +26,7 @@ class Label:
 
 
 def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int, tuple]) -> list[Label]:
+    """Label every token: task names (``taken``), then item names, edit words, numbers, option references."""
     labels: list[Label] = []
     i = 0
     while i < len(toks):
@@ -162,8 +165,10 @@ def _text(labels: list[Label], toks: list[str]) -> str:
 
 
 def previous_label(labels: list[Label], i: int) -> Label | None:
+    """The nearest label before ``i`` that is not a filler word."""
     return next((labels[k] for k in range(i - 1, -1, -1) if labels[k].kind != "filler"), None)
 
 
 def next_label(labels: list[Label], i: int) -> Label | None:
+    """The nearest label after ``i`` that is not a filler word."""
     return next((labels[k] for k in range(i + 1, len(labels)) if labels[k].kind != "filler"), None)

@@ -76,6 +76,7 @@ def lexicon(domain: Domain) -> Lexicon:
         _LEXICONS[domain] = Lexicon(domain)
     return _LEXICONS[domain]
 
+
 @dataclass(frozen=True)
 class TaskMention:
     """A known task named in the message: which, how well (1 exact), and the token span."""
@@ -85,6 +86,7 @@ class TaskMention:
     start: int
     end: int
     noisy: bool = False
+
 
 @dataclass
 class _Match:

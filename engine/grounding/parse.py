@@ -52,8 +52,11 @@ class Grounding:
         """Plain JSON values (lists, dicts, strings, numbers)."""
         return json.loads(json.dumps(asdict(self)))
 
+
 @dataclass
 class _Parse:
+    """The message being grounded and what has been found so far."""
+
     toks: list[str]
     labels: list[Label]
     lex: Lexicon
@@ -111,6 +114,7 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
 
 
 def _is_question(toks: list[str]) -> bool:
+    """Starts with a question word, or with "do/is/are..." followed by a subject ("do you have...")."""
     words = [t for t in toks if t not in FILLER - AUX_QUESTION - {"can", "could", "would", "will"} and t != ","]
     if not words:
         return False
@@ -121,6 +125,7 @@ def _is_question(toks: list[str]) -> bool:
 
 
 def _edit_words(parse: _Parse) -> None:
+    """Edit words (without, extra, swap, instead of...) and the items in the slot after each."""
     labels = parse.labels
     for i, lab in enumerate(labels):
         if lab.used:

@@ -57,6 +57,7 @@ _CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b
 _TOKEN = re.compile(r"[a-z]+|\d+(?:\.\d+)?(?:st|nd|rd|th)?|[,.;:!?]")
 STRONG = 0.8
 
+
 def tokenize(text: str) -> list[str]:
     """Lower-case words, numbers and sentence punctuation; accents, hyphens and ``&`` normalised."""
     text = unicodedata.normalize("NFKD", str(text)).encode("ascii", "ignore").decode().lower()
