@@ -17,6 +17,7 @@ prompts: prompts/bt_action.yaml
 blackboard:
   plan: {description: A plan proposed to the user and awaiting confirmation (cleared once answered).}
   capable: {description: Whether the capability check said the request is within the robot's abilities.}
+  draft: {description: A generated plan before it passes the checker (never taken for a proposal).}
   edit: {description: "The intended edit of a known task (from grounding or the LLM), cleared every turn."}
 
 root:
@@ -186,7 +187,8 @@ subtrees:
       - type: sequence
         name: model names the edit
         children:
-          - {type: plan_edit, name: plan named edit, prompt: extract_edit, edit: edit, output: plan}
+          - {type: plan_edit, name: plan named edit, prompt: extract_edit, edit: edit, output: plan,
+             errors: edit_errors}
           - {type: subtree, name: propose named edit, ref: propose_checked_plan}
       - type: sequence
         name: model writes the plan
@@ -198,8 +200,8 @@ subtrees:
               - type: sequence
                 name: write and check
                 children:
-                  - {type: llm_json, name: generate plan, prompt: generate_plan, schema: plan, output: plan}
-                  - {type: validate_plan, name: check new plan, plan: plan, errors: plan_errors}
+                  - {type: llm_json, name: generate plan, prompt: generate_plan, schema: plan, output: draft}
+                  - {type: validate_plan, name: check new plan, plan: draft, errors: plan_errors, output: plan}
           - {type: subtree, name: propose written plan, ref: propose_checked_plan}
       - type: sequence
         name: give up
@@ -218,7 +220,7 @@ subtrees:
     type: sequence
     name: propose edit
     children:
-      - {type: plan_edit, name: plan grounded edit, edit: edit, output: plan}
+      - {type: plan_edit, name: plan grounded edit, edit: edit, output: plan, errors: edit_errors}
       - {type: validate_plan, name: check grounded plan, plan: plan, errors: plan_errors}
       - type: say
         name: explain grounded edit

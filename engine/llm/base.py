@@ -140,7 +140,8 @@ class Gateway:
 
     Args:
         backend: the model.
-        budget: most calls in one turn (cache hits are free).
+        budget: most calls in one turn (cache hits are free; an unparseable answer is cached too, so a
+            re-ticked node does not ask the same question again).
         retries: extra attempts after an unparseable answer.
         require_logprobs: refuse scored answers without log-probabilities (calibration needs them) instead
             of falling back to 1/0 from the parsed word.
@@ -163,6 +164,9 @@ class Gateway:
         key = prompt_hash(messages, kind=kind, max_tokens=max_tokens, schema=schema, model=self.backend.model)
         if key in self._cache:
             raw, value = self._cache[key]
+            if isinstance(value, LLMError):  # the same prompt gave no usable answer before: it will not now
+                self.calls.append(Call(node, kind, key, 0.0, cached=True, error=str(value)))
+                raise value
             self.calls.append(self._record(node, kind, key, 0.0, raw, value, cached=True))
             return value, raw
         last_error: LLMError | None = None
@@ -188,6 +192,7 @@ class Gateway:
             self.calls.append(self._record(node, kind, key, seconds, raw, value))
             self._cache[key] = (raw, value)
             return value, raw
+        self._cache[key] = (None, last_error)
         raise last_error  # type: ignore[misc]
 
     @staticmethod

@@ -102,7 +102,9 @@ class KnowNo(EngineBehaviour):
       "Check a plan against the domain (actions, arguments, bounds, item flow, how plans end); "
       "succeed when valid, else write the problems.",
       ports=(Port("plan", "in", "The plan to check.", "plan"),
-             Port("errors", "out", "Where to write the problems found.", "plan_errors")))
+             Port("errors", "out", "Where to write the problems found.", "plan_errors"),
+             Port("output", "out", "Where to copy the plan once it passes (e.g. the proposal awaiting "
+                                   "confirmation), so a draft that fails never looks proposed.")))
 class ValidatePlan(EngineBehaviour):
     def run(self) -> Status:
         value = self.read("plan")
@@ -114,6 +116,8 @@ class ValidatePlan(EngineBehaviour):
             problems = [str(exc)]
         self.runtime.propose(plan, problems)
         self.write("errors", problems)
+        if not problems:
+            self.write("output", value)
         self.runtime.note(self, valid=not problems, problems=problems)
         return Status.FAILURE if problems else Status.SUCCESS
 

@@ -1,0 +1,89 @@
+"""bt_action_plus on a scripted LLM: grounding decides without the LLM, the planner writes edits, the repair
+loop feeds the checker's messages back, and uninformative checks make the robot ask."""
+
+import json
+
+from engine.calibration import Calibration, NodeFit, prompt_fingerprint
+from engine.llm.scripted import ScriptedLLM
+from engine.load import load_tree
+from engine.plan import check_plan, parse_plan
+from engine.session import Session
+
+TREE = "bt_action_plus"
+
+
+def session(script=None, **kw):
+    return Session(TREE, "kitchen", ScriptedLLM(script or {}), **kw)
+
+
+def test_named_known_task_runs_without_an_llm_call():
+    reply = session().send("Could I have the bacon and egg sandwich, please?")
+    assert (reply.category, reply.task, reply.done, reply.llm_calls) == ("clear", "bacon_and_egg_sandwich", True, 0)
+
+
+def test_grounded_edit_is_planned_checked_explained_and_confirmed():
+    s = session({"*user_agrees": "yes"})
+    first = s.send("pancakes with maple syrup and berries but without the berries")
+    assert first.category == "modification" and not first.done and first.llm_calls == 0
+    assert "without berries" in first.text and first.text.endswith("Shall I go ahead?")
+    plan = parse_plan(first.proposal)
+    assert check_plan(plan, s.domain).valid and not any("berries" in step for step in plan.steps)
+    second = s.send("yes please")
+    assert second.done and second.plan == first.proposal and second.llm_calls == 1
+
+
+def test_missing_item_is_declined_with_the_reason_and_no_call():
+    reply = session().send("pancakes with goat cheese")
+    assert reply.category == "infeasible" and reply.llm_calls == 0
+    assert "goat cheese" in reply.text.lower()
+
+
+def test_model_named_edit_goes_through_the_planner():
+    edit = json.dumps({"base_task": "full_english_breakfast", "remove": ["heated_beans"]})
+    s = session({"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "yes", "*is_capable": "yes",
+                 "*really_needs_new_plan": "yes", "*is_feasible": "yes", "*plan_named_edit": edit,
+                 "*explain_plan": "A full breakfast, without beans. Does that sound good?"})
+    reply = s.send("the big fry-up thing but hold the legumes")
+    assert reply.category == "modification" and reply.proposal is not None
+    assert not any("beans" in step for step in parse_plan(reply.proposal).steps)
+    assert not any(c.node.endswith("generate_plan") for c in reply.calls), "no plan writing when the edit plans"
+
+
+BROKEN = json.dumps({"sequence": [{"step": "1", "action": "cook_bacon(500)"}, {"step": "2", "action": "serve()"}]})
+GOOD = json.dumps({"sequence": [{"step": "1", "action": "cook_bacon(2)"},
+                                {"step": "2", "action": "place_on_plate(fried_bacon, 2)"},
+                                {"step": "3", "action": "serve()"}]})
+TO_GENERATION = {"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "yes", "*is_capable": "yes",
+                 "*really_needs_new_plan": "yes", "*is_feasible": "yes",
+                 "*plan_named_edit": json.dumps({"base_task": "bean_and_cheese_quesadilla", "remove": ["cheese"]}),
+                 "*explain_plan": "Just bacon. Does that sound good?"}
+
+
+def test_repair_loop_feeds_the_problems_back_until_the_plan_checks():
+    script = {**TO_GENERATION, "*plan_named_edit": "not json", "*generate_plan": [BROKEN, GOOD]}
+    llm = ScriptedLLM(script)
+    reply = Session(TREE, "kitchen", llm).send("some bacon on a plate")
+    assert reply.category == "modification" and parse_plan(reply.proposal).steps[0] == "cook_bacon(2)"
+    prompts = [m for node, m in llm.seen if node.endswith("generate_plan")]
+    assert len(prompts) == 2
+    assert "cook_bacon(500)" not in prompts[0][-1]["content"]
+    assert "Your previous attempt had these problems" in prompts[1][-1]["content"]
+    assert "500" in prompts[1][-1]["content"], "the checker's message about the bound goes back"
+
+
+def test_after_the_last_attempt_the_robot_says_what_could_not_be_done():
+    script = {**TO_GENERATION, "*plan_named_edit": "not json", "*generate_plan": [BROKEN] * 6}
+    reply = session(script).send("some bacon on a plate")
+    assert "could not put together steps that work" in reply.text
+    assert "500" in reply.text and reply.proposal is not None and not reply.done
+    assert sum(c.node.endswith("generate_plan") for c in reply.calls) == 3
+
+
+def test_uninformative_checks_are_not_asked_and_the_robot_asks_the_user():
+    prompts = load_tree("trees/bt_action_plus.yaml").prompts
+    coin = {name: NodeFit(0.5, 40, 0.5, (0.4, 0.6), False, prompt_fingerprint(prompts, name))
+            for name in ("ambiguity", "known_task", "physical_request")}
+    s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
+    reply = s.send("mm, dunno, what do you reckon")
+    assert reply.category == "fallback" and reply.llm_calls == 0
+    assert "I can do these" in reply.text and "bacon and egg sandwich" in reply.text
