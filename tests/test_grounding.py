@@ -28,6 +28,7 @@ PARAPHRASES = [
     ("veggie stir fry please", ("clear", STIR)),
     ("I'll have the pancakes with syrup", ("clear", PAN)),
     ("just the pancakes", ("clear", PAN)),
+    ("I just want the pancakes", ("clear", PAN)),
     ("one full English, please", ("clear", FEB)),
     ("hey Gregory, a full breakfast would be great", ("clear", FEB)),
     ("I'm in the mood for huevos rancheros", ("clear", HUE)),
@@ -139,7 +140,7 @@ ABSTAIN = [
     ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
     ("pancakes and a full english", None),
     ("a vegan bacon and egg sandwich", None),
-    ("plain pancakes", None), ("make me toast", None), ("some bacon", None),
+    ("plain pancakes", None), ("pancakes, just syrup", None), ("the full english but only the eggs", None), ("make me toast", None), ("some bacon", None),
     ("vegetable stir fry with rice, no mushrooms", None),  # nothing to leave out: the LLM judges it
     ("the second one", None),  # nothing was offered
     ("the pancakes were great yesterday", None),

@@ -148,7 +148,7 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
         if any(k < last for k in items) or other:
             return {"doubt": "a phrase mixing known and unknown words: " + _text(chunk, toks)}
         last += (last + 1) in items  # an unknown modifier makes the item it modifies unknown
-        det = first - 1 if first and chunk[first - 1].word in DETERMINERS else first
+        det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)  # "a (quick) kite"
         return {"unknown": _text(chunk[first:last + 1], toks), "phrase": _text(chunk[det:last + 1], toks),
                 "count": count}
     if other:

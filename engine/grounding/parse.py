@@ -141,8 +141,8 @@ def _edit_words(parse: _Parse) -> None:
         if op == "plain":
             parse.doubts.append("'plain' does not say which items to leave out")
         elif op == "only":
-            if not ((n := next_label(labels, i)) and n.kind == "task"):
-                parse.doubts.append("'only' keeps some items without saying what goes")
+            if (n := next_label(labels, i)) and n.kind == "item":
+                parse.doubts.append(f"'{lab.word}' keeps some items without saying what goes")
         elif op in ("swap", "substitute"):
             _swap(parse, i, op)
         elif op == "instead":

@@ -48,7 +48,8 @@ OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("instead", "of"):
        ("minus",): "remove", ("skip",): "remove", ("except",): "remove", ("with",): "add", ("add",): "add",
        ("plus",): "add", ("extra",): "more", ("more",): "more", ("double",): "double", ("twice",): "double",
        ("triple",): "triple", ("half",): "half", ("swap",): "swap", ("replace",): "swap", ("change",): "swap",
-       ("exchange",): "swap", ("substitute",): "substitute", ("plain",): "plain", ("only",): "only"}
+       ("exchange",): "swap", ("substitute",): "substitute", ("plain",): "plain", ("only",): "only",
+       ("just",): "only"}
 FACTORS = {"double": 2.0, "triple": 3.0, "half": 0.5, "more": 2.0}
 SWAP_LINKS = {"for", "with", "to", "by", "into"}
 HARD_STOPS = {".", "?", "!", ";"}
