@@ -49,19 +49,28 @@ def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Exampl
         raise FileNotFoundError(f"{path}: no calibration data; write labelled examples there "
                                 f"(schema: schemas/calibration.schema.json)")
     doc = read(path)
-    errors = validate(doc, "calibration")
-    if not errors:
-        for index, raw in enumerate(doc.data["examples"]):
-            task = raw.get("task")
-            if task is not None and task not in domain.tasks:
-                errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
-                                        did_you_mean(task, domain.tasks)))
+    errors = validate(doc, "calibration") or check_examples(doc, domain)
     if errors:
         raise ConfigErrors(errors)
     examples = [Example(raw["id"], raw["user"], tuple(next(iter(m.items())) for m in raw.get("history", [])),
                         raw.get("category"), raw.get("task"), dict(raw.get("labels", {})))
                 for raw in doc.data["examples"]]
     return examples, path
+
+
+def check_examples(doc, domain: Domain) -> list:
+    """Unique ids and known task ids in schema-valid calibration data."""
+    errors, seen = [], set()
+    for index, raw in enumerate(doc.data["examples"]):
+        if raw["id"] in seen:
+            errors.append(doc.error(f"/examples/{index}/id", f"duplicate example id '{raw['id']}'",
+                                    "make ids unique"))
+        seen.add(raw["id"])
+        task = raw.get("task")
+        if task is not None and task not in domain.tasks:
+            errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
+                                    did_you_mean(task, domain.tasks)))
+    return errors
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 from .errors import ConfigErrors, EngineError
+from .resources import DEFAULT_DOMAIN
 
 
 def _print_errors(errors) -> None:
@@ -244,6 +245,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
     with _Thinking("loading the tree, the domain and the model..."):
         session = _session(args, transcript)
     name = session.domain.persona.name
+    for warning in session.warnings:
+        print(f"note: {warning}", file=sys.stderr)
     print(f"{name}: {session.greeting}", flush=True)
     with session:
         for text in _lines("you: "):
@@ -420,7 +423,7 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 def _conversation_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tree", default="bt_action", help="tree file or shipped tree name (default: bt_action)")
-    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
     p.add_argument("--trace", action="store_true", help="show each decision, its probability and the LLM cost")
@@ -480,7 +483,7 @@ def parser() -> argparse.ArgumentParser:
                                    "one call per line) against a domain: actions, arguments and bounds, then the "
                                    "stock step by step and how the plan ends. Exit 1 when it is invalid.")
     p.add_argument("plan", help="plan file, or - for standard input")
-    p.add_argument("--domain", default="kitchen", help="domain name, folder or file (default: kitchen)")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name, folder or file (default: {DEFAULT_DOMAIN})")
     p.add_argument("--json", action="store_true", help="print {valid, steps, problems: [{step, action, "
                                                        "message, hint}]}")
     p.set_defaults(func=cmd_check_plan)
@@ -507,7 +510,7 @@ def parser() -> argparse.ArgumentParser:
                                    "help rate, accuracy and AUC with a bootstrap interval on the held-out part, "
                                    "and write domains/D/calibrated/MODEL.yaml, which sessions of that model load.")
     p.add_argument("--tree", default="bt_action", help="tree whose prompts to calibrate (default: bt_action)")
-    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--epsilon", type=float, default=0.15, help="KNOWNO miscoverage level (default 0.15)")
     p.add_argument("--holdout", type=float, default=0.4, help="share of examples held out for the report")
@@ -526,7 +529,7 @@ def parser() -> argparse.ArgumentParser:
                                    "alone); --noise-sweep flips oracle answers with probability p.")
     p.add_argument("--tree", action="append", help="tree file or name; repeat to compare "
                                                    "(default: bt_action, bt_action_plus, baseline)")
-    p.add_argument("--domain", default="kitchen", help="domain name or folder (default: kitchen)")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--cases", help="cases file (default: the domain's cases.yaml)")
     p.add_argument("--tag", action="append", help="only cases with this tag (repeatable)")

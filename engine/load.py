@@ -12,7 +12,7 @@ from pathlib import Path
 from . import schema, source
 from .build import BuiltTree, Substitution, build
 from .check import check_tree
-from .errors import ConfigError, ConfigErrors
+from .errors import ConfigError, ConfigErrors, EngineError
 from .prompts import PromptSet, prompt_set
 from .registry import NodeRegistry, default_registry
 from .spec import TreeSpec, tree_spec
@@ -93,7 +93,27 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
             errors = schema.validate(doc, "prompts")
             return errors or prompt_set(doc, doc.data).syntax_errors()
         else:
-            return schema.validate(doc, kind)
+            return schema.validate(doc, kind) or _check_against_domain(doc, kind)
     except ConfigErrors as exc:
         return list(exc)
     return []
+
+
+def _check_against_domain(doc: source.Document, kind: str) -> list[ConfigError]:
+    """Cases and calibration data name tasks, actions and items: check them against their domain (the
+    ``domain.yaml`` beside the file, else the domain the file names)."""
+    from .domain import load_domain
+
+    beside = doc.path.parent / "domain.yaml"
+    named = doc.data.get("domain")
+    if not beside.is_file() and not named:
+        return []
+    try:
+        domain = load_domain(beside if beside.is_file() else named)
+    except (EngineError, OSError):  # a domain not installed here: only the schema can be checked
+        return []
+    if kind == "cases":
+        from .cases import check_cases
+        return check_cases(doc, domain)
+    from .calibrate import check_examples
+    return check_examples(doc, domain)

@@ -6,6 +6,7 @@ from functools import cache
 from pathlib import Path
 
 _PACKAGE = Path(__file__).resolve().parent
+DEFAULT_DOMAIN = "kitchen"  # the shipped domain used when none is named: the one domain name the engine knows
 
 
 @cache

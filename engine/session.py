@@ -24,7 +24,7 @@ from .llm.base import Backend, Call, Gateway, LLMError
 from .llm.replay import MissingRecording
 from .load import load_tree
 from .registry import NodeRegistry, default_registry
-from .resources import trees_dir
+from .resources import DEFAULT_DOMAIN, trees_dir
 from .runtime import LogExecutor, Message, Runtime, Turn
 from .spec import TreeSpec
 
@@ -131,7 +131,7 @@ class Session:
             (``domains/<d>/calibrated/<model>.yaml``). What is missing or stale is in ``warnings``.
     """
 
-    def __init__(self, tree: str | Path | TreeSpec = "bt_action", domain: str | Path | Domain = "kitchen",
+    def __init__(self, tree: str | Path | TreeSpec = "bt_action", domain: str | Path | Domain = DEFAULT_DOMAIN,
                  llm: Backend | str | None = None, *, api_base: str | None = None, executor: Any = None,
                  transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
                  calibration: Calibration | str | Path | None = None, max_ticks: int = 25):
