@@ -214,7 +214,7 @@ def run_case(tree: TreeSpec, domain: Domain, backend: Backend, case: Case, **ses
 def evaluate(tree: TreeSpec, domain: Domain, backend: Backend, cases: list[Case], *, jobs: int = 1,
              progress: Callable[[], None] | None = None, **session_options: Any) -> TreeResult:
     """Every case on one tree; ``jobs`` cases at a time when the back end allows concurrent calls."""
-    result = TreeResult(tree.name, backend.model)
+    result = TreeResult(tree.name, backend.model.removeprefix("replay:"))  # a replay reports as its recording
 
     def one(case: Case) -> CaseResult:
         outcome = run_case(tree, domain, backend, case, **session_options)

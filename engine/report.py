@@ -71,11 +71,7 @@ def plot_comparison(results: list[TreeResult], path: Path, title: str) -> Path:
     right.set_title("LLM calls per turn")
     right.tick_params(axis="x", labelsize=8, rotation=20)
     fig.suptitle(title)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, path)
 
 
 def plot_noise(sweep: dict[str, list[tuple[float, float, float]]], path: Path, title: str) -> Path:
@@ -91,6 +87,10 @@ def plot_noise(sweep: dict[str, list[tuple[float, float, float]]], path: Path, t
     ax.set_ylim(0, 1.02)
     ax.legend()
     ax.set_title(title)
+    return _save(plt, fig, path)
+
+
+def _save(plt, fig, path: Path) -> Path:
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
