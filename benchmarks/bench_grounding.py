@@ -1,9 +1,12 @@
 """Catalogue grounding accuracy: decided correctly / abstained / wrong, by expected category.
 
-Two sets: the phrases of tests/test_grounding.py (written with the parser, so they show what it is built to
-do), and 62 kitchen requests written earlier by the narrow-question study (shared/research/narrow-questions.md,
-appendix A, its few-shot pool and held-out six) against which the parser was never tuned. That study's labels
-are by category only; "wrong" there is a decided category that differs from its label.
+Four sets: the phrases of tests/test_grounding.py (written with the parser, so they show what it is built to
+do); 62 kitchen requests written earlier by the narrow-question study (shared/research/narrow-questions.md,
+appendix A, its few-shot pool and held-out six) against which the parser was never tuned; 40 fresh kitchen
+phrases; and the first turn of every case in the shipped domains' cases.yaml (kitchen, barista, household),
+judged as the evaluation judges it (category, and the task, offers and reason words the case names; a
+fallback case is right to abstain). The study's and fresh phrases' labels are by category only; "wrong" there
+is a decided category that differs from its label.
 
     .venv/bin/python benchmarks/bench_grounding.py
 """
@@ -15,6 +18,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
+from engine.cases import load_cases  # noqa: E402
 from engine.domain import load_domain  # noqa: E402
 from engine.grounding import decide, ground  # noqa: E402
 from test_grounding import CASES, JUICE, JUICE_CASES, KITCHEN, OFFERED, OPTIONS, check  # noqa: E402
@@ -124,7 +128,35 @@ def main() -> None:
                     print(f"  wrong: {text!r} (labelled {label}) -> {decision.category} "
                           f"{decision.task or list(decision.candidates) or decision.reason}")
         show(title + ", never tuned on", tally(results))
+    results = []
+    for name in ("kitchen", "barista", "household"):
+        domain = load_domain(name)
+        for case in load_cases(domain):
+            turn = case.turns[0]
+            decision = decide(ground(turn.user, domain), domain)
+            ok = _as_case_expects(decision, turn.expect, domain)
+            label = None if turn.expect.category in (None, "fallback") else turn.expect.category
+            results.append((label, decision, ok))
+            if decision and not ok:
+                print(f"  wrong: {name} {case.id}: {turn.user!r} (expects {turn.expect.category}) -> "
+                      f"{decision.category} {decision.task or list(decision.candidates) or decision.reason}")
+    show(f"First turns of the shipped domains' cases ({len(results)}: kitchen, barista, household)", tally(results))
     print(f"\n{per * 1000:.2f} ms per message (ground + decide, warm caches)")
+
+
+def _as_case_expects(decision, expect, domain) -> bool:
+    """Whether a decision passes a case turn's expectations that grounding decides (None: abstaining is
+    right only where the case expects a fallback)."""
+    if decision is None:
+        return expect.category in (None, "fallback")
+    if decision.category != expect.category:
+        return False
+    if (expect.executes or expect.task) and decision.task != (expect.executes or expect.task):
+        return False
+    offered = " ".join(domain.tasks[t].title.lower() for t in decision.candidates)
+    if expect.offers and not all(domain.tasks[t].title.lower() in offered for t in expect.offers):
+        return False
+    return all(w.lower() in decision.reason.lower() for w in expect.reason_mentions)
 
 
 if __name__ == "__main__":

@@ -221,6 +221,7 @@ class Domain:
     tasks: Mapping[str, Task]
     path: Path | None = None
     plan_use_up: tuple[str, ...] = ()  # item kinds a plan must not leave over (plans.use_up)
+    vague_words: tuple[str, ...] = ()  # words for a kind of thing ("snack"): a request naming one is vague
 
     # -- lookups --------------------------------------------------------------------------------
 
@@ -777,6 +778,7 @@ def _build(doc: Document) -> Domain:
         limits=_limits(data),
         plan_end=tuple(_mapping(data.get("plans")).get("end_with", ())),
         plan_use_up=tuple(_mapping(data.get("plans")).get("use_up", ())),
+        vague_words=tuple(data.get("vague_words", ())),
         item_kinds=dict(data["item_kinds"]),
         items=items,
         actions=actions,

@@ -52,7 +52,9 @@ TYPOS = [
 ]
 SPEECH = [
     ("bacon and accent sandwich", ("clear", BAE)),
-    ("bacon and accent", ("clear", BAE)),
+    # one word of the name's three heard and the rest guessed from a sound: the robot asks (cases.yaml
+    # repair-stt-bacon-and-accent), so grounding abstains
+    ("bacon and accent", None),
     ("pan cakes with maple syrup and berries", ("clear", PAN)),
     ("a full english brake fast", ("clear", FEB)),
     ("bruce getta please", ("clear", BRU)),
@@ -94,6 +96,11 @@ MODIFICATIONS = [
     ("pancakes for two", ("modification", PAN, {"scale": {"*": 2.0}})),
     ("full english with 3 eggs", ("modification", FEB, {"set": {"egg": 3}})),
     ("full english breakfast with two extra sausages", ("modification", FEB, {"set": {"sausages": 4}})),
+    # beyond one step's bound (fry_eggs takes at most 6) but within the plan's: the planner splits the step
+    ("a full english with 8 eggs", ("modification", FEB, {"set": {"egg": 8}})),
+    ("Bacon and egg sandwich, but with five times the amount of bacon.",
+     ("modification", BAE, {"scale": {"bacon": 5.0}})),
+    ("pancakes with three times the syrup", ("modification", PAN, {"scale": {"maple_syrup": 3.0}})),
     ("bacon and egg sandwich with no bacon and extra cheese",
      ("modification", BAE, {"remove": ["bacon"], "add": ["cheese"]})),
 ]
@@ -109,13 +116,19 @@ INFEASIBLE = [
     ("bake me a chocolate cake", ("infeasible", "I don't know how to bake a chocolate cake")),
     ("can you clean the bathroom?", ("infeasible", "I don't know how to clean the bathroom")),
     ("mow the lawn", ("infeasible", "I don't know how to mow the lawn")),
-    ("500 eggs", ("infeasible", "500 is more than the 10 I can make at once")),
-    ("I'd like 500 eggs please", ("infeasible", "500 is more than the 10")),
-    ("twenty sandwiches", ("infeasible", "20 is more than the 10 I can make at once")),
-    ("twenty bacon and egg sandwiches", ("infeasible", "20 is more than the 10")),
-    ("a full english with 8 eggs", ("infeasible", "8 is more than the 6 I can make at once")),
-    ("eleven pancakes", ("infeasible", "11 is more than the 10")),
-    ("a dozen quesadillas", ("infeasible", "12 is more than the 10")),
+    # a number beyond a limit: the reason names what was asked, in the user's words
+    ("500 eggs", ("infeasible", "500 eggs is more than the 10 I can make at once")),
+    ("I'd like 500 eggs please", ("infeasible", "500 eggs is more than the 10")),
+    ("I want a bacon and egg sandwich plus 500 eggs.", ("infeasible", "500 eggs is more than the 10")),
+    ("Make me fifty pancakes.", ("infeasible", "50 pancakes is more than the 10 I can make at once")),
+    ("twenty sandwiches", ("infeasible", "20 sandwiches is more than the 10 I can make at once")),
+    ("twenty bacon and egg sandwiches", ("infeasible", "20 bacon and egg sandwiches is more than the 10")),
+    ("eleven pancakes", ("infeasible", "11 pancakes is more than the 10")),
+    ("a dozen quesadillas", ("infeasible", "12 quesadillas is more than the 10")),
+    ("avocado toast with 4 avocados", ("infeasible", "4 avocados is more than the 3 I have")),  # stock, never made
+    ("full english with 9 extra sausages", ("infeasible", "9 sausages is more than the 8 I have")),
+    ("pancakes with ten times the syrup", ("infeasible", "10 syrup is more than the 6 I have")),
+    ("Can you make me spaghetti carbonara?", ("infeasible", "I don't know how to make spaghetti carbonara")),
 ]
 AMBIGUOUS = [
     ("pancakes or a full english", ("ambiguous", [PAN, FEB])),
@@ -145,7 +158,29 @@ ABSTAIN = [
     ("the second one", None),  # nothing was offered
     ("the pancakes were great yesterday", None),
     ("bacon and cheese sandwich", None),
+    # chit-chat and questions, even about things the domain lacks (cases ref-basketball-then-pancakes,
+    # fallback-then-clear): the fallback answers them, never a decline
+    ("Do you like basketball?", None), ("Is it going to rain this afternoon?", None),
+    ("do you have any goat cheese?", None),
+    # a lone word the catalogue does not name, with no article: an unfamiliar name that may be near a known
+    # task (case ref-hachapuri: the robot suggests some), not surely something the domain lacks
+    ("Can you make hachapuri?", None), ("sushi please", None), ("make me italian", None),
+    # words about the conversation, not things asked for (case ref-option-a)
+    ("What are my options?", None), ("I want option A.", None),  # nothing was offered
+    # a description of a known item (case ref-bruschetta-green-tomatoes): the tomatoes there are, or a kind
+    # the kitchen lacks; an edit over known items stays the LLM's
+    ("Bruschetta with green tomatoes and no mushrooms.", None), ("pancakes with purple berries", None),
+    # "with" an item of the kind the task already uses in a one-kind slot: instead, or as well?
+    ("avocado toast with peanut butter", None),
+    # a verb after an article is a noun: "this place" is no request to place something
+    ("This place is a real mess.", None),
+    # a number of an unknown measure of an item
+    ("pancakes with two drizzles of syrup", None),
 ]
+# A measure of an item names the item ("a drop of", "a drizzle of"): here one the task already has.
+MEASURES = [("pancakes with a drizzle of syrup", ("clear", PAN)),
+            ("bacon and egg sandwich with a sprinkle of cheese", ("modification", BAE, {"add": ["cheese"]}))]
+ABSTAIN += MEASURES
 CASES = TITLES + ALIASES + PARAPHRASES + TYPOS + SPEECH + MODIFICATIONS + INFEASIBLE + AMBIGUOUS + ABSTAIN
 
 
@@ -177,6 +212,9 @@ OPTIONS = [
     ("2", ("clear", PAN)), ("the second", ("clear", PAN)), ("the sandwich", ("clear", BAE)),
     ("number one", ("clear", BAE)), ("the second one without berries", ("modification", PAN, {"remove": ["berries"]})),
     ("option 3", None), ("the first one, the pancakes", None),
+    # lettered options (the oracle and some follow-up questions letter them), "the first 1" (case ref-hachapuri)
+    ("I want option A.", ("clear", BAE)), ("option b please", ("clear", PAN)), ("Option B.", ("clear", PAN)),
+    ("option c", None), ("option a sandwich", None), ("the first 1", ("clear", BAE)),
 ]
 
 
@@ -196,19 +234,56 @@ def test_offered_options_are_read_from_the_previous_robot_message():
 def test_grounding_is_a_plain_dict_with_the_parts_found():
     grounding = ground("two full english breakfasts with extra cheese and goat butter", KITCHEN)
     value = grounding.as_dict()
-    assert value["tasks"][0]["task"] == FEB and value["quantities"][0] == {"value": 2, "of": "task", "ref": FEB}
+    assert value["tasks"][0]["task"] == FEB
+    assert value["quantities"][0] == {"value": 2, "of": "task", "ref": FEB, "text": "full english breakfasts"}
     assert {"op": "more", "item": "cheese", "count": None} in value["changes"]
     assert value["unknown"] == [{"text": "goat butter", "slot": "edit", "verb": None}]
     assert decide(grounding, KITCHEN).reason == "I don't have goat butter"
 
 
-def test_a_domain_can_name_words_for_kinds_of_things():
-    """``vague_words`` (proposed for the domain schema): "a snack" is then vague, not an unknown thing."""
-    assert decide(ground("I need a quick snack", KITCHEN), KITCHEN).category == "infeasible"
-    domain = load_domain("kitchen")
-    object.__setattr__(domain, "vague_words", ("snack", "meal"))  # until the domain file can carry them
-    grounding = ground("I need a quick snack", domain)
-    assert decide(grounding, domain) is None and grounding.doubts == ("'snack'",)
+def test_a_domain_can_name_words_for_kinds_of_things(juice, tmp_path):
+    """``vague_words``: "a snack" is then vague (the robot asks), not an unknown thing it declines."""
+    assert "snack" in KITCHEN.vague_words
+    grounding = ground("I need a quick snack", KITCHEN)
+    assert decide(grounding, KITCHEN) is None and grounding.doubts == ("'snack'",)
+    assert decide(ground("I need a quick snack", juice), juice).category == "infeasible"  # no vague words
+    path = tmp_path / "domain.yaml"
+    path.write_text(JUICE + "vague_words: [beverage, refreshments]\n")
+    domain = load_domain(path)
+    assert domain.vague_words == ("beverage", "refreshments")
+    assert decide(ground("a beverage please", juice), juice).category == "infeasible"
+    for text in ("a beverage please", "some refreshment please", "a cold beverage"):
+        assert decide(ground(text, domain), domain) is None, text
+    assert decide(ground("orange juice", domain), domain).task == "orange_juice"
+
+
+@pytest.mark.parametrize("words", ["[beverage, beverage]", "['']", "[3]", "beverage"])
+def test_vague_words_are_unique_non_empty_strings(tmp_path, words):
+    from engine.errors import ConfigErrors
+
+    path = tmp_path / "domain.yaml"
+    path.write_text(JUICE + f"vague_words: {words}\n")
+    with pytest.raises(ConfigErrors):
+        load_domain(path)
+
+
+@pytest.mark.parametrize("domain, text, expected", [
+    # "a coffee" names a kind of drink (barista vague_words): which one is the follow-up question's, whose
+    # candidates are more than the names ending in "coffee" (case ambiguous-just-a-coffee)
+    ("barista", "Just a coffee.", None),
+    # "a drop of milk": the milk the tea has (case clear-tea-paraphrase)
+    ("barista", "I'd love a nice cup of tea with a drop of milk.", ("clear", "cup_of_english_breakfast_tea")),
+    # "to take away": how the drink is wanted, which no item names (case modification-flat-white-takeaway)
+    ("barista", "A flat white to take away.", None),
+    # the latte's one milk: oat milk instead of it, or as well? (case modification-oat-latte-accepted)
+    ("barista", "A latte with oat milk, please.", None),
+    ("barista", "A cappuccino with goat's milk, please.", ("infeasible", "I don't have goat milk")),
+    # "a mess" (household vague_words) and "this place" (no request to place anything)
+    ("household", "This place is a real mess.", None),
+])
+def test_shipped_domains(domain, text, expected):
+    d = load_domain(domain)
+    assert check(decide(ground(text, d), d), expected)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -285,8 +360,23 @@ JUICE_CASES = [
     ("apple juice but swap the apples for carrots",
      ("modification", "apple_juice", {"swap": [{"old": "apple", "new": "carrot"}]})),
     ("orange juice with mango", ("infeasible", "I don't have mango")),
-    ("5 orange juices", ("infeasible", "5 is more than the 4 I can make at once")),
-    ("orange juice with 3 ice cubes", ("infeasible", "3 is more than the 2 I can make at once")),
+    ("5 orange juices", ("infeasible", "5 orange juices is more than the 4 I can make at once")),
+    # one step adds at most 2 ice, but the planner splits a step: the plan's limit (4) is what counts
+    ("orange juice with 3 ice cubes", ("modification", "orange_juice", {"add": ["ice"], "set": {"ice": 3}})),
+    ("orange juice with 5 ice cubes", ("infeasible", "5 ice cubes is more than the 4 I can make at once")),
+    ("carrot and ginger juice with three times the ginger",
+     ("modification", "carrot_and_ginger_juice", {"scale": {"ginger": 3.0}})),
+    ("orange juice, five times the oranges", ("infeasible", "15 oranges is more than the 4 I can make at once")),
+    ("carrot and danger juice", ("clear", "carrot_and_ginger_juice")),  # two of three words heard
+    ("can you press kumquat?", None),
+    ("can you press a kumquat?", ("infeasible", "I don't know how to press a kumquat")),
+    ("do you like football?", None), ("is it going to be sunny?", None),
+    ("orange juice with green apples", None), ("an orange juice to take away", None),
+    ("orange juice with a handful of ice", ("modification", "orange_juice", {"add": ["ice"]})),
+    ("orange juice with two handfuls of ice", None),
+    ("carrot and ginger juice with ice", None),  # ice instead of the ginger (one extra slot), or as well?
+    ("carrot and ginger juice plus ice", ("modification", "carrot_and_ginger_juice", {"add": ["ice"]})),
+    ("the press is a real mess", None),
     ("a sandwich", ("infeasible", "I don't know how to make a sandwich")),
     ("bacon and accent", None),
     ("a juice", ("ambiguous", ["orange_juice", "apple_juice", "carrot_and_ginger_juice"])),
@@ -457,3 +547,32 @@ root:
     assert reply.done and reply.llm_calls == 0
     steps = [step["action"] for step in reply.plan["sequence"]]
     assert not any("beans" in step for step in steps) and "serve()" in steps
+
+
+# --------------------------------------------------------------------------------------------------
+# The cases whose grounded decision was wrong, played on bt_action_plus with a perfect LLM behind the guards:
+# a guard that decides wrongly fails them, one that abstains lets the (oracle) checks decide
+
+GUARDED = [
+    ("kitchen", "repair-stt-bacon-and-accent"), ("kitchen", "ref-option-a"), ("kitchen", "ref-hachapuri"),
+    ("kitchen", "ref-basketball-then-pancakes"), ("kitchen", "ref-five-times-bacon"), ("kitchen", "ref-500-eggs"),
+    ("kitchen", "infeasible-fifty-pancakes"), ("kitchen", "ref-bruschetta-green-tomatoes"),
+    ("kitchen", "fallback-then-clear"), ("barista", "clear-tea-paraphrase"), ("barista", "ambiguous-just-a-coffee"),
+    ("barista", "modification-flat-white-takeaway"), ("barista", "modification-oat-latte-accepted"),
+    ("household", "ambiguous-mess-then-option-2"),
+]
+
+
+@pytest.mark.parametrize("domain_name, case_id", GUARDED, ids=[f"{d}:{c}" for d, c in GUARDED])
+def test_guards_pass_the_cases_with_a_perfect_llm(domain_name, case_id):
+    from engine.cases import load_cases
+    from engine.evaluate import run_case
+    from engine.llm.oracle import OracleLLM
+    from engine.load import load_tree
+    from engine.session import resolve_tree
+
+    domain = load_domain(domain_name)
+    case = next(c for c in load_cases(domain) if c.id == case_id)
+    tree = load_tree(resolve_tree("bt_action_plus"))
+    result = run_case(tree, domain, OracleLLM(tree, domain), case)
+    assert result.passed, [(t.user, t.failures, t.text) for t in result.turns if not t.passed]

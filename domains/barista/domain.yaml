@@ -22,6 +22,9 @@ plans:
   end_with: [serve_drink]                  # an order is finished when its drinks are on the counter
   use_up: [prepared, steamed_milk, drink]  # everything made goes into a drink; every drink is served
 
+# Words for a kind of thing: "just a coffee" is a vague request (the robot asks), never one it declines.
+vague_words: [coffee, brew, caffeine, refreshment, treat]
+
 item_kinds:
   cup: A clean cup from the stack, by size; every drink is made in one.
   coffee: Whole coffee beans from the grinder's hopper, one dose per shot of espresso.

@@ -24,6 +24,9 @@ plans:
   end_with: [return_to_dock]      # back on the dock with an empty basket
   use_up: [carried, drink, waste]  # nothing left carried, no drink left standing, no full bag left inside
 
+# Words for a kind of thing: "this place is a mess" is a vague request (the robot asks), never one it declines.
+vague_words: [mess, chore, job, housework, errand]
+
 item_kinds:
   clutter: Things lying out of place around the home (stock is how many are out right now).
   belonging: Something of the household's kept in its usual place, fetched on request.

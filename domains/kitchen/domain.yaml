@@ -21,6 +21,9 @@ plans:
   end_with: [serve, report_completion]   # a meal ends by serving it; cleaning ends by reporting
   use_up: [prepared, toast, equipment]   # nothing cooked or toasted is left over; tools go back
 
+# Words for a kind of thing: "a quick snack" is a vague request (the robot asks), never one it declines.
+vague_words: [snack, meal, dish, food, lunch, dinner, supper, brunch, bite, treat]
+
 item_kinds:
   ingredient: A raw ingredient from the pantry; it must be cooked or prepared before it is served.
   spread: A spreadable ingredient from the pantry, spread on toast with spread_on_bread.

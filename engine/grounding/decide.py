@@ -8,6 +8,7 @@ from typing import Any
 
 from ..domain import Domain, Task, resolve_item_ref
 from ..edit import ALL, Edit
+from ..simulation import makers
 from .parse import Grounding
 
 
@@ -63,7 +64,7 @@ def decide(grounding: Grounding, domain: Domain) -> Decision | None:
             return None
         if edit.is_empty:
             return Decision("clear", tasks[0])
-        bound = _edit_over_bounds(edit, domain)
+        bound = _edit_over_bounds(edit, domain, {c["item"]: c["text"] for c in g.changes if "text" in c})
         if bound:
             return Decision("infeasible", tasks[0], edit, reason=bound)
         return Decision("modification", tasks[0], edit)
@@ -72,36 +73,31 @@ def decide(grounding: Grounding, domain: Domain) -> Decision | None:
     return None
 
 
-def _too_many(value: float, limit: int) -> str:
-    return f"{value:g} is more than the {limit} I can make at once"
+def _too_many(value: float, what: str, limit: int, stocked: bool = False) -> str:
+    """ "500 kites is more than the 10 I can make at once" (what is asked, in the user's words)."""
+    return f"{value:g} {what} is more than the {limit} I {'have' if stocked else 'can make at once'}"
 
 
 def _over_limit(g: Grounding, domain: Domain) -> str | None:
     for q in g.quantities:
+        what = q.get("text") or str(q["ref"]).replace("_", " ")
         if q["value"] > domain.limits.max_quantity:
-            return _too_many(q["value"], domain.limits.max_quantity)
-        if q["of"] == "item" and q["value"] > (bound := _item_bound(q["ref"], domain)):
-            return _too_many(q["value"], bound)
+            return _too_many(q["value"], what, domain.limits.max_quantity)
+        if q["of"] == "item":
+            bound, stocked = _item_bound(q["ref"], domain)
+            if q["value"] > bound:
+                return _too_many(q["value"], what, bound, stocked)
     return None
 
 
-def _item_bound(item: str, domain: Domain) -> int:
-    """The most of ``item`` one call of any action makes or uses (``limits.max_quantity`` if none says)."""
-    bounds = []
-    for action in domain.actions.values():
-        params = {p.name: p for p in action.params}
-        for key, quantity in (*action.consumes.items(), *action.produces.items()):
-            param = params.get(quantity[1:]) if isinstance(quantity, str) else None
-            if param is None or param.max is None:
-                continue
-            ref = params.get(key[1:]) if key.startswith("$") and not key.startswith("${") else None
-            if key == item or (ref is not None and _allows(ref, domain.items[item].kind, item)):
-                bounds.append(param.max)
-    return max(bounds, default=domain.limits.max_quantity)
-
-
-def _allows(param, kind: str | None, item: str) -> bool:
-    return (item in param.one_of) if param.one_of else (not param.kinds or kind in param.kinds)
+def _item_bound(item: str, domain: Domain) -> tuple[int, bool]:
+    """The most of ``item`` one plan may hold, and whether that is its stock: ``limits.max_quantity``, or the
+    stock where it is smaller and no action makes the item. (A step's own bound is no limit: the planner
+    splits a step beyond it.)"""
+    limit, stock = domain.limits.max_quantity, domain.items[item].stock
+    if 0 < stock < limit and not makers(item, domain.actions, domain.items):
+        return stock, True
+    return limit, False
 
 
 def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
@@ -132,6 +128,8 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain) -> Edit | Non
             elif op == "more":
                 scale[item] = 2.0
         elif op in ("add", "more") and item in domain.items:
+            if op == "add" and not c.get("explicit") and _takes_the_place(item, task_id, domain):
+                return None  # "a tea with oat milk": instead of the milk it has, or as well?
             add.append(item)
             if c["count"] and c["count"] > 1:
                 counts[item] = c["count"]
@@ -140,19 +138,36 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain) -> Edit | Non
     return Edit(task_id, tuple(dict.fromkeys(remove)), tuple(dict.fromkeys(add)), tuple(swap), scale, counts)
 
 
-def _edit_over_bounds(edit: Edit, domain: Domain) -> str | None:
-    """A step of the edited task whose number would pass its parameter's bound ("triple ginger")."""
+def _takes_the_place(item: str, task_id: str, domain: Domain) -> bool:
+    """Whether the task passes another item of ``item``'s kind where a parameter takes only that kind (the
+    one milk of a tea), so that "with <item>" may as well mean instead of it."""
+    kind = domain.items[item].kind
+    for step in domain.tasks[task_id].steps:
+        for param, arg in zip(domain.actions[step.action].params, step.args):
+            if param.type != "item" or arg == item or arg not in domain.items:
+                continue
+            if tuple(param.kinds) == (kind,) and domain.items[arg].kind == kind:
+                return True
+    return False
+
+
+def _edit_over_bounds(edit: Edit, domain: Domain, said: dict[str, str]) -> str | None:
+    """A quantity of the edited task beyond what one plan may hold ("ten times the ginger"); ``said``: the
+    user's words for items."""
     for step in domain.tasks[edit.base_task].steps:
         action = domain.actions[step.action]
         values = {p.name: a for p, a in zip(action.params, step.args)}
         params = {p.name: p for p in action.params}
         for key, quantity in (*action.consumes.items(), *action.produces.items()):
-            if not (isinstance(quantity, str) and params[quantity[1:]].max is not None):
+            if not (isinstance(quantity, str) and quantity[1:] in params):
                 continue
-            item, param = resolve_item_ref(key, values), params[quantity[1:]]
+            item = resolve_item_ref(key, values)
             wanted = edit.set.get(item)
             if wanted is None and item in edit.scale:
-                wanted = ceil(values[param.name] * edit.scale[item])
-            if wanted is not None and wanted > param.max:
-                return _too_many(wanted, param.max)
+                wanted = ceil(values[quantity[1:]] * edit.scale[item])
+            if wanted is None or item not in domain.items:
+                continue
+            bound, stocked = _item_bound(item, domain)
+            if wanted > bound:
+                return _too_many(wanted, said.get(item) or item.replace("_", " "), bound, stocked)
     return None

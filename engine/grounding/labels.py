@@ -9,8 +9,8 @@ from typing import Any
 
 from .lexicon import Lexicon
 from .words import (
-    DETERMINERS, FILLER, GLUE, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, REQUEST_VERBS, TALK, VAGUE, WH,
-    similarity)
+    DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
+    TALK, VAGUE, WH, similarity)
 
 
 @dataclass
@@ -23,6 +23,7 @@ class Label:
     end: int
     word: str = ""
     used: bool = False
+    factor: float | None = None  # of a "times" edit word ("five times the ginger")
 
 
 def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int, tuple]) -> list[Label]:
@@ -36,6 +37,11 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
                 j += 1
             labels.append(Label("task", taken[i][1], i, j, toks[i]))
             i = j
+            continue
+        times = _times_at(toks, i)
+        if times:
+            labels.append(Label("op", "times", i, times[1], toks[i], factor=float(times[0])))
+            i = times[1]
             continue
         found = (_item_at(stems, i, lex, taken) or _op_at(toks, i) or _number_at(toks, i)
                  or _reference_at(toks, i) or (_word_kind(toks, stems, i, lex), i + 1))
@@ -86,14 +92,32 @@ def _number_at(toks: list[str], i: int) -> tuple | None:
     return "qty", value, j
 
 
+def _times_at(toks: list[str], i: int) -> tuple[int, int] | None:
+    """A number followed by "times" ("five times the ginger"): (the factor, where it ends)."""
+    number = _number_at(toks, i)
+    if number and number[1] > 1 and number[2] < len(toks) and toks[number[2]] == "times":
+        return number[1], number[2] + 1
+    return None
+
+
 def _reference_at(toks: list[str], i: int) -> tuple | None:
     word, after = toks[i], toks[i + 1] if i + 1 < len(toks) else ""
     if word in ("option", "number", "choice") and (after.isdigit() or after in NUMBERS):
         return "ref", int(after) if after.isdigit() else NUMBERS[after], i + 2
+    if word in ("option", "choice") and _letter(toks, i + 1):  # "option A", as options are lettered
+        return "ref", ord(after) - ord("a") + 1, i + 2
     ordinal = ORDINALS.get(word) or (int(word[:-2]) if re.fullmatch(r"\d+(st|nd|rd|th)", word) else None)
-    if ordinal and (i == 0 or toks[i - 1] == "the" or after in ("one", "option", "choice")):
-        return "ref", ordinal, i + 2 if after in ("one", "option", "choice") else i + 1
+    after_ordinal = ("one", "1", "option", "choice")  # "the first one", "the first 1"
+    if ordinal and (i == 0 or toks[i - 1] == "the" or after in after_ordinal):
+        return "ref", ordinal, i + 2 if after in after_ordinal else i + 1
     return None
+
+
+def _letter(toks: list[str], i: int) -> bool:
+    """A lone letter naming an option: the message ends after it, or only punctuation or fillers follow."""
+    if i >= len(toks) or not re.fullmatch(r"[a-h]", toks[i]):
+        return False
+    return i + 1 == len(toks) or toks[i + 1] in PUNCT or toks[i + 1] in FILLER - DETERMINERS
 
 
 def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
@@ -105,7 +129,9 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
     for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
         if word in words:
             return kind
-    if word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would"):
+    after_determiner = i > 0 and toks[i - 1] in DETERMINERS  # "this place", "the order": a noun
+    if (word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would")) \
+            and not after_determiner:
         return "verb"
     if word in FILLER or word in GLUE or s in lex.names:
         return "filler"
@@ -147,7 +173,16 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
         first, last = unknown[0], unknown[-1]
         if any(k < last for k in items) or other:
             return {"doubt": "a phrase mixing known and unknown words: " + _text(chunk, toks)}
-        last += (last + 1) in items  # an unknown modifier makes the item it modifies unknown
+        if (last + 1) in items and all(chunk[k].word in DESCRIPTIVE for k in unknown):
+            # "green pears": the domain's pears, or a kind of them it lacks
+            return {"doubt": "a description of a known item: " + _text(chunk[first:last + 2], toks)}
+        last += (last + 1) in items  # "soy yoghurt": an unknown (noun) modifier names another thing
+        measured = _measured(chunk, first, last, items)
+        if measured is not None:  # "a drop of milk": the item, by some measure
+            if count is not None:
+                return {"doubt": "a number of an unknown measure: " + _text(chunk, toks)}
+            return {"item": chunk[measured].value, "count": None, "modifier": modifier,
+                    "text": _text(chunk[measured:measured + 1], toks)}
         det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)  # "a (quick) kite"
         return {"unknown": _text(chunk[first:last + 1], toks), "phrase": _text(chunk[det:last + 1], toks),
                 "count": count}
@@ -156,8 +191,19 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     if len(items) > 1:
         return {"doubt": "several items in one phrase: " + _text(chunk, toks)}
     if items:
-        return {"item": chunk[items[0]].value, "count": count, "modifier": modifier}
+        return {"item": chunk[items[0]].value, "count": count, "modifier": modifier,
+                "text": _text(chunk[items[0]:items[0] + 1], toks)}
     return {"count": count, "modifier": modifier} if count is not None or modifier else None
+
+
+def _measured(chunk: list[Label], first: int, last: int, items: list[int]) -> int | None:
+    """The item of "<one unknown word> of (the) <item>" ending the chunk ("a drop of milk"), if that is it."""
+    if first != last or len(items) != 1 or items[0] <= last + 1 or chunk[last + 1].word != "of":
+        return None
+    k = items[0]
+    if any(lab.kind != "filler" for lab in (*chunk[last + 2:k], *chunk[k + 1:])):
+        return None
+    return k
 
 
 def _text(labels: list[Label], toks: list[str]) -> str:

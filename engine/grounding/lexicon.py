@@ -53,7 +53,7 @@ class Lexicon:
         self.vocabulary = {stem(t) for text in texts for t in tokenize(text.replace("_", " "))}
         self.names = {stem(t) for t in tokenize(domain.persona.name)}
         # Words for a kind of thing rather than a thing ("snack"): a request naming only these is vague.
-        self.vague = {stem(w) for w in getattr(domain, "vague_words", ())}
+        self.vague = {stem(t) for text in domain.vague_words for t in tokenize(text) if t.isalpha()} - GLUE - FILLER
         owners: dict[str, set[str]] = {}
         for p in self.task_phrases:
             for w in p.content:
@@ -86,6 +86,7 @@ class TaskMention:
     start: int
     end: int
     noisy: bool = False
+    heard: float = 1.0  # the share of the name's words heard as said (a noisy mention guessed the rest)
 
 
 @dataclass
@@ -97,6 +98,7 @@ class _Match:
     noisy: bool = False
     missing: int = 0
     weight: float = 0.0  # how many of the message's words it explains (slips count less)
+    heard: float = 1.0  # the share of the name's words heard as said
 
     def key(self) -> tuple:
         return self.score >= STRONG - 1e-9, round(self.weight, 6), self.score, -(self.end - self.start)
@@ -122,7 +124,8 @@ def _match(phrase: Phrase, stems: list[str], lex: Lexicon) -> _Match | None:
         for e in anchors[a:]:
             if e - s >= len(phrase.words) + 3 or any(stems[j] in HARD_STOPS for j in range(s, e + 1)):
                 break
-            if any(stems[j] in OPS_WORDS - GLUE and stems[j] not in allowed for j in range(s, e + 1)):
+            if any(stems[j] in OPS_WORDS - GLUE and stems[j] not in allowed or _times(stems, j)
+                   for j in range(s, e + 1)):
                 break
             found = _assign(hits, s, e)
             used = {j for _, lo, hi in found.values() for j in range(lo, hi + 1)}
@@ -141,6 +144,11 @@ def _match(phrase: Phrase, stems: list[str], lex: Lexicon) -> _Match | None:
             if best is None or candidate.key() > best.key():
                 best = candidate
     return best
+
+
+def _times(stems: list[str], j: int) -> bool:
+    """ "<number> times": an edit word ("three times the ginger"), which no name spans."""
+    return stems[j] == "time" and j > 0 and (stems[j - 1].isdigit() or stems[j - 1] in NUMBERS)
 
 
 def _assign(hits, s: int, e: int) -> dict[int, tuple[float, int, int]]:
@@ -177,7 +185,8 @@ def _noisy(phrase: Phrase, found: dict, stems: list[str], lex: Lexicon, match: _
     if max(SequenceMatcher(None, said, sound(t)).ratio() for t in targets) < 0.75:
         return match
     used = tuple(sorted(set(match.positions) | set(noise)))
-    return _Match(STRONG, used, used[0], used[-1] + 1, noisy=True, missing=len(gone), weight=len(found) + 0.5)
+    return _Match(STRONG, used, used[0], used[-1] + 1, noisy=True, missing=len(gone), weight=len(found) + 0.5,
+                  heard=len(found) / len(phrase.content))
 
 
 def _noise_run(stems: list[str], match: _Match, lex: Lexicon) -> list[int]:
@@ -231,7 +240,7 @@ def find_tasks(stems: list[str], lex: Lexicon) -> tuple[list[TaskMention], dict[
         elif all(c[0].key() == m.key() and (c[0].start, c[0].end) == (m.start, m.end) for c in clash):
             chosen.append((m, p))  # an equally good reading of the same words
     chosen.sort(key=lambda mp: mp[0].start)
-    mentions = [TaskMention(p.ref, round(m.score, 3), m.start, m.end, m.noisy) for m, p in chosen]
+    mentions = [TaskMention(p.ref, round(m.score, 3), m.start, m.end, m.noisy, round(m.heard, 3)) for m, p in chosen]
     positions = {j: (i, p.ref) for i, (m, p) in enumerate(chosen) for j in _span(m, stems)}
     return mentions, positions, partial - {m.task for m in mentions}
 

@@ -10,7 +10,9 @@ from ..domain import Domain
 from ..edit import ALL
 from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import AUX_QUESTION, DETERMINERS, DOING_VERBS, FACTORS, FILLER, GLUE, SWAP_LINKS, WH, stem, tokenize
+from .words import (
+    AUX_QUESTION, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS, WH, stem,
+    tokenize)
 
 
 @dataclass(frozen=True)
@@ -24,7 +26,8 @@ class Grounding:
         heads: tasks whose head word ("juice" of "orange juice") was named without the rest of their name.
         partial: tasks named in part ("the orange one"), for matching against offered options.
         items: items named (outside task names).
-        quantities: ``{"value", "of", "ref"}`` for each number attached to a task, item or unknown thing.
+        quantities: ``{"value", "of", "ref", "text"}`` for each number attached to a task, item or unknown
+            thing (``text``: its words as said).
         changes: edit operations found (remove, add, scale, swap, with items and counts).
         option: 1-based index of an offered option referred to (-1 = the last), if any.
         offered: the task ids offered by the robot's previous message (or given).
@@ -79,7 +82,8 @@ class _Parse:
                 out.append(thing)
                 if thing.get("count") is not None and ("item" in thing or "unknown" in thing):
                     self.quantities.append({"value": thing["count"], "of": "item" if "item" in thing else "unknown",
-                                            "ref": thing.get("item") or thing["unknown"]})
+                                            "ref": thing.get("item") or thing["unknown"],
+                                            "text": thing.get("text") or thing["unknown"]})
         return out
 
 
@@ -93,6 +97,9 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
     parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
     if _is_question(toks):
         parse.doubts.append("a question")
+    for m in mentions:
+        if m.noisy and m.heard < 0.5:  # one word of a three-word name heard, the rest a guess
+            parse.doubts.append(f"most of the name of {m.task} was not heard as said")
     _edit_words(parse)
     _counts(parse, mentions, lex)
     _request_frames(parse)
@@ -115,13 +122,13 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
 
 def _is_question(toks: list[str]) -> bool:
     """Starts with a question word, or with "do/is/are..." followed by a subject ("do you have...")."""
-    words = [t for t in toks if t not in FILLER - AUX_QUESTION - {"can", "could", "would", "will"} and t != ","]
+    kept = AUX_QUESTION | SUBJECTS | {"can", "could", "would", "will"}
+    words = [t for t in toks if t not in FILLER - kept and t != ","]
     if not words:
         return False
     if words[0] in WH:
         return True
-    return words[0] in AUX_QUESTION and len(words) > 1 and words[1] in {"you", "we", "i", "it", "there", "the", "a",
-                                                                        "an", "any", "this", "that", "they"}
+    return words[0] in AUX_QUESTION and len(words) > 1 and words[1] in SUBJECTS
 
 
 def _edit_words(parse: _Parse) -> None:
@@ -159,8 +166,8 @@ def _edit_words(parse: _Parse) -> None:
 def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: int) -> None:
     """Record the changes of one edit word over the things in its slot."""
     if not things:
-        if op in ("double", "triple", "half"):
-            parse.changes.append({"op": "scale", "item": ALL, "factor": FACTORS[op]})
+        if op in ("double", "triple", "half", "times"):
+            parse.changes.append({"op": "scale", "item": ALL, "factor": _factor(parse, op, at)})
         elif op in ("remove", "more") and parse.labels[at].word in ("no", "without", "more", "extra"):
             parse.doubts.append(f"'{parse.labels[at].word}' without a known item after it")
         return
@@ -177,10 +184,19 @@ def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: in
         amount = thing.get("count") if thing.get("count") is not None else count
         if how == "remove":
             parse.changes.append({"op": "remove", "item": thing["item"]})
-        elif how in ("double", "triple", "half"):
-            parse.changes.append({"op": "scale", "item": thing["item"], "factor": FACTORS[how]})
-        else:
-            parse.changes.append({"op": "more" if how == "more" else "add", "item": thing["item"], "count": amount})
+        elif how in ("double", "triple", "half", "times"):
+            parse.changes.append({"op": "scale", "item": thing["item"], "factor": _factor(parse, how, at),
+                                  "text": thing.get("text") or thing["item"]})
+        elif how == "more":
+            parse.changes.append({"op": "more", "item": thing["item"], "count": amount})
+        else:  # "add X", "plus X" say it goes on top; "with X" may also mean instead of what the task has
+            explicit = {"explicit": True} if parse.labels[at].word in EXPLICIT_ADD else {}
+            parse.changes.append({"op": "add", "item": thing["item"], "count": amount, **explicit})
+
+
+def _factor(parse: _Parse, how: str, at: int) -> float:
+    """The factor of a scaling word: double 2, half 0.5, "five times" 5."""
+    return parse.labels[at].factor if how == "times" else FACTORS[how]
 
 
 def _swap(parse: _Parse, i: int, op: str) -> None:
@@ -237,12 +253,14 @@ def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
             words = tuple(stem(t) for t in parse.toks[target.start:target.end] if t not in GLUE)
             if target is direct and 1 < lab.value <= parse.limit and any(p.content == words for p in lex.item_phrases):
                 parse.doubts.append("a number before a name of both a task and an item")
-            parse.quantities.append({"value": lab.value, "of": "task", "ref": target.value})
+            parse.quantities.append({"value": lab.value, "of": "task", "ref": target.value,
+                                     "text": " ".join(parse.toks[target.start:target.end])})
             if lab.value != 1:
                 parse.changes.append({"op": "scale", "item": ALL, "factor": float(lab.value)})
         else:
             ref = target.value if target.kind == "item" else target.word
-            parse.quantities.append({"value": lab.value, "of": target.kind, "ref": ref})
+            parse.quantities.append({"value": lab.value, "of": target.kind, "ref": ref,
+                                     "text": " ".join(parse.toks[target.start:target.end])})
 
 
 def _request_frames(parse: _Parse) -> None:
@@ -266,6 +284,8 @@ def _request_frames(parse: _Parse) -> None:
             first += 1
         if first < len(labels) and labels[first].word == "to":
             continue
+        if lab.kind == "verb" and i and labels[i - 1].word == "to" and any(x.kind == "task" for x in labels[:i]):
+            continue  # "a juice to take away": how the named task is wanted, not another thing asked for
         chunks, end = read_slot(labels, first)
         if chunks and end < len(labels) and labels[end].kind == "task" and labels[end].start == chunks[-1][-1].end:
             continue  # "a vegan latte": a modifier of a task, not a thing asked for
@@ -276,10 +296,20 @@ def _request_frames(parse: _Parse) -> None:
             if not (thing and "unknown" in thing):
                 break
             asked.append((chunk, thing))
-        if asked:
+        if len(asked) == 1 and _lone_word(*asked[0]):
+            parse.things([asked[0][0]])
+            parse.doubts.append(f"a lone word the catalogue does not name: {asked[0][1]['unknown']}")
+        elif asked:
             parse.things([chunk for chunk, _ in asked])
             parse.unknown.append({"text": " and ".join(t["unknown"] for _, t in asked), "slot": "request",
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
+
+
+def _lone_word(chunk: list[Label], thing: dict) -> bool:
+    """One unknown word with no article, number or other word before it ("can you make <name>?"): maybe a name the
+    catalogue calls otherwise, a misheard known name or a kind of thing, as likely as something it lacks."""
+    return thing.get("count") is None and thing["phrase"] == thing["unknown"] and " " not in thing["unknown"] \
+        and len([lab for lab in chunk if lab.kind != "filler"]) == 1
 
 
 def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], list[str]]:

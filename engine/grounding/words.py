@@ -21,7 +21,8 @@ FILLER = {
     "tasty", "delicious", "quick", "mood", "feel", "feeling", "for", "to", "of", "in", "on", "at", "by", "from",
     "there", "here", "one", "ones", "up", "top", "side", "added", "well", "as", "bit", "little", "portion",
     "serving", "piece", "lot", "lots", "time", "kind", "if", "mind", "much", "very", "robot", "exactly",
-    "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once",
+    "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once", "amount", "quantity",
+    "helping",
 } | DETERMINERS
 REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order",
                  "need", "grab", "fancy"}
@@ -30,9 +31,16 @@ WH = {"what", "which", "how", "why", "when", "where", "who", "whose"}
 AUX_QUESTION = {"do", "does", "did", "is", "are", "was", "were", "has", "have", "am"}
 NEGATIONS = {"not", "never", "nothing", "none", "cancel", "stop", "nevermind", "nope"}
 TALK = {"tell", "say", "sing", "explain", "show", "teach", "remind", "ask", "talk", "speak", "describe", "chat",
-        "joke", "weather", "story"}
+        "joke", "weather", "story",
+        # words about the conversation itself ("what are my options?"), not things asked for
+        "option", "options", "choice", "choices", "alternative", "alternatives"}
 VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "things", "surprise", "usual",
          "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort"}
+# Adjectives that describe a thing rather than name another one ("green pears" may be the pears there are,
+# or a kind the domain lacks): before a known item they make grounding unsure, never decline.
+DESCRIPTIVE = {"red", "green", "yellow", "orange", "brown", "white", "black", "purple", "pink", "golden", "ripe",
+               "unripe", "overripe", "large", "big", "small", "tiny", "huge", "thick", "thin", "organic", "local",
+               "juicy", "proper", "normal", "regular", "ordinary", "real"}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
             "eighth": 8, "ninth": 9, "tenth": 10, "last": -1, "latter": -1, "former": 1}
 UNITS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
@@ -50,8 +58,11 @@ OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("instead", "of"):
        ("triple",): "triple", ("half",): "half", ("swap",): "swap", ("replace",): "swap", ("change",): "swap",
        ("exchange",): "swap", ("substitute",): "substitute", ("plain",): "plain", ("only",): "only",
        ("just",): "only"}
+EXPLICIT_ADD = {"add", "plus", "topped"}  # edit words saying an item goes on top of what is there
 FACTORS = {"double": 2.0, "triple": 3.0, "half": 0.5, "more": 2.0}
 SWAP_LINKS = {"for", "with", "to", "by", "into"}
+SUBJECTS = {"you", "we", "i", "it", "there", "the", "a", "an", "any", "this", "that", "they", "he", "she"}
+PUNCT = {",", ".", "?", "!", ";", ":"}
 HARD_STOPS = {".", "?", "!", ";"}
 _CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b", " not"), (r"'d\b", " would"),
                  (r"'ll\b", " will"), (r"'m\b", " am"), (r"'re\b", " are"), (r"'ve\b", " have"), (r"'s\b", ""))
@@ -124,4 +135,4 @@ def similarity(said: str, known: str) -> float:
     return 0.0
 
 
-OPS_WORDS = {w for key in OPS for w in key if w not in ("the", "of", "than", "out")}
+OPS_WORDS = {w for key in OPS for w in key if w not in ("the", "of", "than", "out")} | {"times"}
