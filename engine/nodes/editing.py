@@ -39,6 +39,8 @@ class PlanEdit(EngineBehaviour):
             return self._fail("there is no edit to plan")
         try:
             edit = value if isinstance(value, Edit) else Edit.from_dict(value)
+            if edit.is_empty:  # the known task itself is not a new plan: let the tree try another way
+                return self._fail("the edit changes nothing in the known task", edit.as_dict())
             plan = apply_edit(edit, domain)
         except PlanError as exc:
             return self._fail(str(exc), edit.as_dict())
