@@ -243,7 +243,7 @@ class Planner:
         errors = []
         for action in dict.fromkeys(a for a in actions if a in self._placers_of(item)):
             spot = _placing(action)
-            args: list[Arg] = [p.name for p in action.params]
+            args = self._defaults(action, steps)
             args[spot[0]], args[spot[1]] = item, 1
             try:
                 return self.balance(steps[:at] + self._sized((action.name, tuple(args)), spot[1], count)
@@ -251,6 +251,15 @@ class Planner:
             except PlanError as exc:
                 errors.append(exc)
         raise errors[0] if errors else PlanError(f"no action places {item}")
+
+    def _defaults(self, action: Action, steps: list[Step]) -> list[Arg]:
+        """Arguments for a new step of ``action``: those of its last step in the plan (the same shelf, the
+        same cup), else the first item a parameter allows, or its smallest number."""
+        used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
+        if used is not None and len(used) == len(action.params):
+            return used
+        return [p.min if p.type == "number" else next(iter(_allowed_items(p, self.domain.items)), p.name)
+                for p in action.params]
 
     def set(self, steps: list[Step], item: str, count: int) -> list[Step]:
         form = self.form(steps, item)
