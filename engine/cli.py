@@ -340,7 +340,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
                   f"{'; '.join(miss['failures'])}")
     for note in oracle_notes:
         print(f"oracle: {note}")
-    extra: dict = {"cases_file": str(args.cases or "cases.yaml")}
+    extra: dict = {"cases_file": str(args.cases or "cases.yaml"), "tags": args.tag or []}
     if args.noise_sweep:
         ps = [round(0.05 * i, 2) for i in range(7)]
         sweep = {t.name: noise_sweep(t, domain, cases, ps, repetitions=args.repetitions) for t in trees}

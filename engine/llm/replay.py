@@ -51,7 +51,11 @@ class ReplayLLM(Backend):
 
 
 class RecordingLLM(Backend):
-    """Passes calls to a real back end and writes every answer to a cassette (saved after each call)."""
+    """Passes calls to a real back end and writes every answer to a cassette (saved after each call).
+
+    A call already in the cassette (same node, same prompt) is answered from it: at temperature 0 the model
+    would say the same, so an interrupted recording resumes where it stopped.
+    """
 
     def __init__(self, backend: Backend, path: str | Path):
         self.backend, self.path = backend, Path(path)
@@ -60,10 +64,13 @@ class RecordingLLM(Backend):
         self.data.update(model=backend.model, has_logprobs=backend.has_logprobs)
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        key = _key(node, messages, max_tokens, logprobs, schema)
+        if key in self.data["recordings"]:
+            return Raw(**self.data["recordings"][key])
         started = time.perf_counter()
         raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
         raw.seconds = round(time.perf_counter() - started, 3)
-        self.data["recordings"][_key(node, messages, max_tokens, logprobs, schema)] = asdict(raw)
+        self.data["recordings"][key] = asdict(raw)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.path.write_text(json.dumps(self.data, indent=1, sort_keys=True, ensure_ascii=False) + "\n",
                              encoding="utf-8")
