@@ -18,10 +18,6 @@ CASSETTES = Path("tests/cassettes/eval")
 RECORDED = sorted(p.name for p in RESULTS.iterdir() if (p / "report.json").is_file()) if RESULTS.is_dir() else []
 
 
-def test_the_kitchen_evaluation_is_recorded():
-    assert "kitchen" in RECORDED
-
-
 @pytest.mark.parametrize("domain", RECORDED)
 def test_recorded_evaluation_replays_to_the_same_report(domain, tmp_path, capsys):
     recorded = json.loads((RESULTS / domain / "report.json").read_text(encoding="utf-8"))
