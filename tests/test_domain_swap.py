@@ -111,5 +111,4 @@ def test_the_tree_logic_holds_on_every_domain(name, tree):
     """With every node answered right (the oracle), the unchanged tree gets each domain's cases right."""
     domain, spec = load_domain(name), load_tree(f"trees/{tree}.yaml")
     result = evaluate(spec, domain, OracleLLM(spec, domain), load_cases(domain))
-    floor = 1.0 if tree == "bt_action" else 0.8  # plus: its deterministic guards may still err (listed in docs)
-    assert result.summary()["accuracy"] >= floor, result.failures()
+    assert result.failures() == []
