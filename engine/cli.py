@@ -422,7 +422,8 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 
 def _conversation_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--tree", default="bt_action", help="tree file or shipped tree name (default: bt_action)")
+    p.add_argument("--tree", default="bt_action_plus",
+                   help="tree file or shipped tree name: bt_action_plus (default), bt_action (the paper's), baseline")
     p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")

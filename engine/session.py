@@ -131,7 +131,7 @@ class Session:
             (``domains/<d>/calibrated/<model>.yaml``). What is missing or stale is in ``warnings``.
     """
 
-    def __init__(self, tree: str | Path | TreeSpec = "bt_action", domain: str | Path | Domain = DEFAULT_DOMAIN,
+    def __init__(self, tree: str | Path | TreeSpec = "bt_action_plus", domain: str | Path | Domain = DEFAULT_DOMAIN,
                  llm: Backend | str | None = None, *, api_base: str | None = None, executor: Any = None,
                  transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
                  calibration: Calibration | str | Path | None = None, max_ticks: int = 25):

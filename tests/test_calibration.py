@@ -257,3 +257,32 @@ def test_stale_prompt_and_stale_data_are_reported(tmp_path):
     (domain_dir / "calibration.yaml").write_text("examples: []\n")
     attached = attach(domain_dir / "domain.yaml", "scripted", prompts, _calibration())
     assert any("calibration.yaml changed" in w for w in attached.warnings)
+
+
+# -- the shipped calibration of the embedded model ------------------------------------------------------
+
+EMBEDDED = "embedded/smollm2"
+CASSETTE = "tests/cassettes/calibrate_kitchen_embedded.json"
+
+
+def test_shipped_embedded_calibration_is_reproduced_from_its_recording():
+    from engine.calibration import DATA_FILE, data_hash
+    from engine.llm.replay import ReplayLLM
+
+    kitchen = load_domain("kitchen")
+    shipped = Calibration.load(calibration_path(kitchen.path, EMBEDDED))
+    assert shipped.model == EMBEDDED and shipped.data_hash == data_hash(kitchen.path.parent / DATA_FILE)
+    result = calibrate("trees/bt_action.yaml", kitchen, ReplayLLM(CASSETTE), epsilon=shipped.epsilon)
+    assert result.calibration.nodes == shipped.nodes
+    assert result.calibration.knowno == shipped.knowno
+
+
+def test_the_default_chat_model_finds_its_calibration_for_both_trees():
+    from engine.llm.replay import ReplayLLM
+
+    for tree in ("bt_action", "bt_action_plus"):
+        session = Session(tree, "kitchen", ReplayLLM(CASSETTE))
+        assert session.calibration.calibration is not None
+        assert not any("stale" in w or "no calibration" in w for w in session.warnings), session.warnings
+        fit, status = session.calibration.node("ambiguity")
+        assert status == "calibrated" and fit.n > 0

@@ -16,7 +16,8 @@ TURNS = "I'm hungry, what can you make?\nI want the bacon and egg sandwich\n"
 
 
 def chat(*args, stdin=TURNS):
-    return subprocess.run([sys.executable, "-m", "engine", "chat", *args], input=stdin, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "engine", "chat", "--tree", "bt_action", *args], input=stdin,
+                          capture_output=True,
                           text=True, timeout=300)
 
 
@@ -45,7 +46,8 @@ def test_run_plays_a_script_and_saves_replies(tmp_path):
     script = tmp_path / "dialogue.yaml"
     script.write_text("turns:\n" + "".join(f"  - {json.dumps(t)}\n" for t in TURNS.splitlines()))
     out = tmp_path / "replies.json"
-    result = subprocess.run([sys.executable, "-m", "engine", "run", "--script", str(script), "--replay",
+    result = subprocess.run([sys.executable, "-m", "engine", "run", "--tree", "bt_action", "--script", str(script),
+                             "--replay",
                              str(CASSETTE), "--no-transcript", "-o", str(out)], capture_output=True, text=True,
                             timeout=300)
     assert result.returncode == 0, result.stderr
@@ -58,8 +60,8 @@ def test_chat_in_a_pseudo_terminal_greets_answers_and_exits():
     pid, fd = pty.fork()
     if pid == 0:
         os.environ["PROMPT_TOOLKIT_NO_CPR"] = "1"
-        os.execv(sys.executable, [sys.executable, "-m", "engine", "chat", "--replay", str(CASSETTE),
-                                  "--no-transcript"])
+        os.execv(sys.executable, [sys.executable, "-m", "engine", "chat", "--tree", "bt_action", "--replay",
+                                  str(CASSETTE), "--no-transcript"])
     output = b""
 
     def read_until(marker: bytes, since: int, limit: float = 120) -> bool:
@@ -89,3 +91,12 @@ def test_chat_in_a_pseudo_terminal_greets_answers_and_exits():
             os.close(fd)
         except OSError:
             pass
+
+
+def test_default_chat_is_our_tree_and_needs_no_model_call_for_a_named_task():
+    result = subprocess.run([sys.executable, "-m", "engine", "chat", "--replay", str(CASSETTE), "--no-transcript",
+                             "--trace"], input="I want the bacon and egg sandwich\n", capture_output=True, text=True,
+                            timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert "Great, I will start on bacon and egg sandwich now." in result.stdout
+    assert "[clear] 0 LLM calls" in result.stdout
