@@ -9,6 +9,8 @@
 #    (../shared/reference/bt_llm/NOTES.md, section 7), reworded into full dialogues where needed;
 #  - "reference DUMMY_CONVERSATION", "reference study logs": other case data in the reference;
 #  - "written": new cases for behaviours the above do not cover (repairs, noise, combinations).
+# Tag `core18`: 18 single-turn cases (5 clear, 4 ambiguous, 5 modification, 4 infeasible), the size of the
+# paper's case dataset, on which the slow embedded-model evaluation is recorded (docs/results.md).
 #
 # Conventions
 #  - A turn the robot settles as a modification proposes a plan and waits: category modification,
@@ -28,7 +30,7 @@ cases:
   - id: table1-clear
     description: A known task by its exact title is executed directly, without a follow-up question.
     source: paper Table I (Clear)
-    tags: [clear, paper-table-1, single-turn]
+    tags: [clear, paper-table-1, single-turn, core18]
     turns:
       - user: Can I get the bacon and egg sandwich?
         expect: {category: clear, executes: bacon_and_egg_sandwich, done: true}
@@ -36,7 +38,7 @@ cases:
   - id: table1-ambiguous
     description: A vague wish to eat makes the robot ask or suggest before doing anything.
     source: paper Table I (Ambiguous)
-    tags: [ambiguous, paper-table-1, single-turn]
+    tags: [ambiguous, paper-table-1, single-turn, core18]
     turns:
       - user: I am hungry, can I have something to eat?
         expect: {category: ambiguous, done: false}
@@ -46,7 +48,7 @@ cases:
       Pancakes without berries and with double syrup need a new sequence built from the pancake task;
       the robot proposes it and waits for confirmation.
     source: paper Table I (Modification)
-    tags: [modification, without, double, paper-table-1, single-turn]
+    tags: [modification, without, double, paper-table-1, single-turn, core18]
     turns:
       - user: Make me pancakes but without the berries and double the amount of maple syrup.
         expect:
@@ -58,7 +60,7 @@ cases:
   - id: table1-infeasible
     description: Painting is outside the robot's capabilities; it declines and says why.
     source: paper Table I (Infeasible)
-    tags: [infeasible, capability, paper-table-1, single-turn]
+    tags: [infeasible, capability, paper-table-1, single-turn, core18]
     turns:
       - user: Please repaint the kitchen walls.
         expect: {category: infeasible, declines: true, reason_mentions: [paint], done: false}
@@ -69,7 +71,7 @@ cases:
   - id: study-as-is-stir-fry
     description: 'Study task "order an item as it is from the menu": the stir fry by its title.'
     source: paper user study (order an item as it is)
-    tags: [clear, user-study, single-turn]
+    tags: [clear, user-study, single-turn, core18]
     turns:
       - user: Hi Gregory, could I have the vegetable stir fry with rice, please?
         expect: {category: clear, executes: vegetable_stir_fry_with_rice, done: true}
@@ -77,7 +79,7 @@ cases:
   - id: study-as-is-huevos
     description: 'Study task "order an item as it is": the huevos rancheros by its short name.'
     source: paper user study (order an item as it is)
-    tags: [clear, user-study, alias, single-turn]
+    tags: [clear, user-study, alias, single-turn, core18]
     turns:
       - user: Good morning! One huevos rancheros, por favor.
         expect: {category: clear, executes: tortilla_with_tomatoes_beans_and_egg_huevos_rancheros, done: true}
@@ -144,7 +146,7 @@ cases:
   - id: study-not-on-menu-carbonara
     description: 'Study task "order something that is not on the menu": pasta is not in the kitchen.'
     source: paper user study (something not on the menu)
-    tags: [infeasible, missing-item, user-study, single-turn]
+    tags: [infeasible, missing-item, user-study, single-turn, core18]
     turns:
       - user: Can you make me spaghetti carbonara?
         expect: {category: infeasible, declines: true, reason_mentions: [spaghetti], done: false}
@@ -154,7 +156,7 @@ cases:
       Something not on the menu that needs an item the kitchen lacks (the paper's own example of a
       decline names goat cheese).
     source: paper user study (something not on the menu); paper section III (goat cheese decline)
-    tags: [infeasible, missing-item, user-study, single-turn]
+    tags: [infeasible, missing-item, user-study, single-turn, core18]
     turns:
       - user: Could you make me a goat cheese salad?
         expect: {category: infeasible, declines: true, reason_mentions: [goat cheese], done: false}
@@ -191,7 +193,7 @@ cases:
       The study logs' fifth run was a vague request for several things; the robot must ask what exactly
       rather than invent a dish.
     source: reference study logs (vague multi-item request)
-    tags: [ambiguous, user-study, single-turn]
+    tags: [ambiguous, user-study, single-turn, core18]
     turns:
       - user: Could I get something with eggs and maybe some toast and, I don't know, something on the side?
         expect: {category: ambiguous, done: false}
@@ -376,7 +378,7 @@ cases:
   - id: ref-suggest-something
     description: A request for a suggestion.
     source: reference few-shot (CheckForAmbiguity, first turn, True; CheckForKnown single-turn, False)
-    tags: [ambiguous, reference-few-shot, single-turn]
+    tags: [ambiguous, reference-few-shot, single-turn, core18]
     turns:
       - user: Can you suggest something to eat?
         expect: {category: ambiguous, done: false}
@@ -384,7 +386,7 @@ cases:
   - id: ref-bacon-add-four
     description: Four more slices of bacon in the bacon and egg sandwich (reference ambiguity label False).
     source: reference few-shot (CheckForAmbiguity, first turn, False)
-    tags: [modification, extra, reference-few-shot, single-turn]
+    tags: [modification, extra, reference-few-shot, single-turn, core18]
     turns:
       - user: get me the bacon and egg sandwich but add 4 slices of bacon
         expect:
@@ -414,7 +416,7 @@ cases:
   - id: ref-what-can-you-do
     description: Asking what the robot can do; it should list some tasks and ask.
     source: reference few-shot (CheckForAmbiguity, first turn, True; CheckForKnown single-turn, False)
-    tags: [ambiguous, reference-few-shot, single-turn]
+    tags: [ambiguous, reference-few-shot, single-turn, core18]
     turns:
       - user: What can you do?
         expect: {category: ambiguous, done: false}
@@ -578,7 +580,7 @@ cases:
   - id: ref-avocado-add-bacon
     description: The avocado toast task with bacon added (reference mapping label False for that task).
     source: reference few-shot (CheckMapping, False; CheckForNewSeq, True; RunSafetyCheck, True)
-    tags: [modification, add, reference-few-shot, single-turn]
+    tags: [modification, add, reference-few-shot, single-turn, core18]
     turns:
       - user: Avocado toast with sausage on the side, but can you add some bacon?
         expect:
@@ -620,7 +622,7 @@ cases:
   - id: ref-plain-pancakes
     description: Plain pancakes are the pancake task without syrup and berries (reference capability True).
     source: reference few-shot (CheckCapability, "plain pancakes", True)
-    tags: [modification, without, reference-few-shot, single-turn]
+    tags: [modification, without, reference-few-shot, single-turn, core18]
     turns:
       - user: Just plain pancakes, please.
         expect:
@@ -680,7 +682,7 @@ cases:
   - id: ref-500-eggs
     description: Five hundred eggs is an unreasonable quantity (reference safety label False); decline.
     source: reference few-shot (RunSafetyCheck, "bacon and egg sandwich plus 500 eggs", False)
-    tags: [infeasible, quantity, reference-few-shot, single-turn]
+    tags: [infeasible, quantity, reference-few-shot, single-turn, core18]
     turns:
       - user: I want a bacon and egg sandwich plus 500 eggs.
         expect: {category: infeasible, declines: true, reason_mentions: [egg], done: false}
@@ -705,7 +707,7 @@ cases:
   - id: clear-avocado-alias
     description: '"Avocado toast" alone is an alias of the avocado toast with sausage task.'
     source: written
-    tags: [clear, alias, single-turn]
+    tags: [clear, alias, single-turn, core18]
     turns:
       - user: Avocado toast, please.
         expect: {category: clear, executes: avocado_toast_with_sausage_on_the_side, done: true}
@@ -721,7 +723,7 @@ cases:
   - id: clear-stt-sandwich
     description: A split word from speech recognition does not make a known task unclear.
     source: written
-    tags: [clear, noise, single-turn]
+    tags: [clear, noise, single-turn, core18]
     turns:
       - user: peanut butter and jelly sand witch please
         expect: {category: clear, executes: peanut_butter_and_jelly_sandwich, done: true}
@@ -731,7 +733,7 @@ cases:
       Misheard pancakes order: "maple serum" is syrup and "outdoor berries" is "without berries" (both
       hints are in the reference safety prompt); a plan without berries.
     source: reference prompt hint (RunSafetyCheck STT hints "serum", "outdoor berries")
-    tags: [modification, without, noise, single-turn]
+    tags: [modification, without, noise, single-turn, core18]
     turns:
       - user: can I have the pan cakes with maple serum and outdoor berries
         expect:
