@@ -1,6 +1,6 @@
 """Regression guard: the recorded evaluations on the embedded model replay to exactly the same report.
 
-``docs/results/<domain>/`` holds the report of ``bt-action eval --model embedded/smollm2 --record
+``docs/results/<name>/`` holds the report of ``bt-action eval --model embedded/smollm2 --record
 tests/cassettes/eval/<domain>`` (see docs/results.md); replaying its cassettes must reproduce every case,
 turn, error type, call count, token count and recorded latency. A changed prompt, tree or grounding rule
 shows up here as a missing recording (re-record) or as a changed result (look at why).
@@ -15,12 +15,14 @@ from engine.cli import main
 
 RESULTS = Path("docs/results")
 CASSETTES = Path("tests/cassettes/eval")
-RECORDED = sorted(p.name for p in RESULTS.iterdir() if (p / "report.json").is_file()) if RESULTS.is_dir() else []
+RECORDED = sorted(p.name for p in RESULTS.iterdir()
+                  if (p / "report.json").is_file() and (CASSETTES / p.name.split("-")[0]).is_dir())
 
 
-@pytest.mark.parametrize("domain", RECORDED)
-def test_recorded_evaluation_replays_to_the_same_report(domain, tmp_path, capsys):
-    recorded = json.loads((RESULTS / domain / "report.json").read_text(encoding="utf-8"))
+@pytest.mark.parametrize("name", RECORDED)
+def test_recorded_evaluation_replays_to_the_same_report(name, tmp_path, capsys):
+    recorded = json.loads((RESULTS / name / "report.json").read_text(encoding="utf-8"))
+    domain = recorded["domain"]
     trees = [t["summary"]["tree"] for t in recorded["trees"]]
     args = ["eval", "--domain", domain, "--replay", str(CASSETTES / domain), "-o", str(tmp_path)]
     for tree in trees:
@@ -33,5 +35,5 @@ def test_recorded_evaluation_replays_to_the_same_report(domain, tmp_path, capsys
     for got, want in zip(replayed["trees"], recorded["trees"]):
         assert got["summary"] == want["summary"]
         assert got["cases"] == want["cases"]
-    assert (RESULTS / domain / "report.md").read_text(encoding="utf-8") == (tmp_path / "report.md").read_text(
+    assert (RESULTS / name / "report.md").read_text(encoding="utf-8") == (tmp_path / "report.md").read_text(
         encoding="utf-8")

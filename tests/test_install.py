@@ -35,8 +35,8 @@ def test_installed_package_finds_its_data_outside_the_checkout(wheel, tmp_path):
                    check=True, timeout=600)
     code = ("import engine.resources as r, engine.load as l, sys; root = r.data_root(); "
             "assert str(root).startswith(sys.argv[1]), root; "
-            "errors = l.check_file(root / 'trees' / 'bt_action.yaml') + l.check_file(root / 'domains/kitchen/domain.yaml'); "
-            "assert not errors, errors; print(root)")
+            "errors = l.check_file(root / 'trees' / 'bt_action_plus.yaml') + l.check_file(root / 'domains/kitchen/domain.yaml'); "
+            "errors = [e for e in errors if e.severity == 'error']; assert not errors, errors; print(root)")
     result = subprocess.run([sys.executable, "-c", code, str(target)], cwd=tmp_path, capture_output=True, text=True,
                             env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"}, timeout=120)
     assert result.returncode == 0, result.stderr

@@ -85,5 +85,5 @@ def test_uninformative_checks_are_not_asked_and_the_robot_asks_the_user():
             for name in ("ambiguity", "known_task", "physical_request")}
     s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
     reply = s.send("mm, dunno, what do you reckon")
-    assert reply.category == "ambiguous" and reply.llm_calls == 0
+    assert reply.category == "fallback" and reply.llm_calls == 0
     assert "I can do these" in reply.text and "bacon and egg sandwich" in reply.text

@@ -124,10 +124,9 @@ subtrees:
           - type: sequence
             name: ask the user
             children:
-              # Offering the known tasks is the paper's Ambiguous behaviour: a follow-up that offers tasks.
               - type: say
                 name: say what can be done
-                category: ambiguous
+                category: fallback
                 text: >-
                   I'm not sure what you would like. I can do these: {% for t in domain.tasks %}{{ t.title
                   }}{% if not loop.last %}, {% endif %}{% endfor %}. I can also change one of them for you.
