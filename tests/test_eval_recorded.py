@@ -37,3 +37,7 @@ def test_recorded_evaluation_replays_to_the_same_report(name, tmp_path, capsys):
         assert got["cases"] == want["cases"]
     assert (RESULTS / name / "report.md").read_text(encoding="utf-8") == (tmp_path / "report.md").read_text(
         encoding="utf-8")
+
+
+def test_the_kitchen_evaluations_are_recorded():
+    assert {"kitchen-core18", "kitchen-plus"} <= set(RECORDED)
