@@ -40,7 +40,7 @@ Arg = int | float | str
 
 
 def parse_call(text: str) -> tuple[str, list[Arg]]:
-    """Parse one call such as ``place_on_plate(fried_egg, 1)`` into ``(name, args)``.
+    """Parse one call such as ``put_on(cup_of_x, 1)`` into ``(name, args)``.
 
     Arguments are whole numbers (-> ``int``), decimal numbers (-> ``float``, so that a checker can say
     "must be a whole number") or names (``[A-Za-z_][A-Za-z0-9_]*`` -> ``str``). Anything else -- a missing
@@ -158,7 +158,7 @@ class Action:
 
     @property
     def signature(self) -> str:
-        """E.g. ``toast_bread(count: number 1..6)``."""
+        """E.g. ``make_item(count: number 1..6)``."""
         return f"{self.name}({self.params_text})"
 
     @property
@@ -185,7 +185,7 @@ def _bind(effects: Effects, values: Mapping[str, Arg]) -> dict[str, int]:
 
 
 def resolve_item_ref(key: str, values: Mapping[str, Arg]) -> str:
-    """An effect key (``bread``, ``$item``, ``${spread}_toast``) with parameter values substituted."""
+    """An effect key (``water``, ``$item``, ``${flavour}_tea``) with parameter values substituted."""
     if key.startswith("$") and not key.startswith("${"):
         return str(values[key[1:]])
     return _PLACEHOLDER.sub(lambda m: str(values[m.group(1)]), key)

@@ -71,10 +71,6 @@ def test_the_word_list_is_built_from_the_kitchen():
     assert any(p.parts[-2:] == ("prompts", "bt_action.yaml") for p in scanned_files())
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "engine/ still names kitchen words (issue 7 part 2; its files belong to other engineers): 'kitchen' as "
-    "the default domain (cli.py, session.py) and kitchen examples in docstrings; remove this marker once "
-    "they are gone"))
 def test_engine_trees_and_prompts_name_no_kitchen_word():
     found = hits()
     assert not found, "kitchen words in the engine, trees or prompts:\n" + "\n".join(found)

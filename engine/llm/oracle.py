@@ -167,7 +167,7 @@ class OracleLLM(Backend):
             plan = Plan([s.text for s in self.domain.tasks[edit.base_task].steps])
         omitted = set((self.turn.expect.plan or {}).get("omits", [])) & set(self.domain.actions)
         trimmed = Plan([s for s in plan.steps if parse_call(s)[0] not in omitted])
-        if omitted and check_plan(trimmed, self.domain).valid:  # "just mop": leave out whole actions
+        if omitted and check_plan(trimmed, self.domain).valid:  # "just do X": leave out whole actions
             plan = trimmed
         return {**plan.as_json(), **({"title": plan.title[:80]} if plan.title else {})}
 
