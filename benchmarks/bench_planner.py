@@ -178,7 +178,7 @@ def main() -> None:
         row[1 if possible else 3] += 1
         if args.verbose:
             print(f"{'+' if right else '-'} [{kind}] {request} -> {verdict}"
-                  + (f"\n      {list(result.steps)}" if not isinstance(result, Exception) else ""))
+                  + (f"\n      {list(result.steps)}" if not isinstance(result, Exception) else ""), flush=True)
     who = "embedded LLM (generate_plan)" if args.llm else "planner"
     print(f"{who}: share of requests done right, per kind ({time.perf_counter() - started:.0f} s)")
     print(f"{'kind':8} {'possible':>12} {'impossible refused':>19}")
