@@ -34,9 +34,9 @@ class ReplayLLM(Backend):
 
     def __init__(self, path: str | Path):
         self.path = Path(path)
+        if not self.path.is_file():
+            raise MissingRecording(f"cassette {self.path} is missing; record it with --record")
         data = load_cassette(self.path)
-        if not data["recordings"]:
-            raise MissingRecording(f"cassette {self.path} is missing or empty; record it with --record")
         self.recordings = data["recordings"]
         self.model = f"replay:{data.get('model')}"
         self.has_logprobs = bool(data.get("has_logprobs"))
@@ -62,6 +62,12 @@ class RecordingLLM(Backend):
         self.model, self.has_logprobs = backend.model, backend.has_logprobs
         self.data = load_cassette(self.path)
         self.data.update(model=backend.model, has_logprobs=backend.has_logprobs)
+        self._save()  # a run that needs no call still leaves its (empty) cassette
+
+    def _save(self) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.path.write_text(json.dumps(self.data, indent=1, sort_keys=True, ensure_ascii=False) + "\n",
+                             encoding="utf-8")
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
         key = _key(node, messages, max_tokens, logprobs, schema)
@@ -71,7 +77,5 @@ class RecordingLLM(Backend):
         raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
         raw.seconds = round(time.perf_counter() - started, 3)
         self.data["recordings"][key] = asdict(raw)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.path.write_text(json.dumps(self.data, indent=1, sort_keys=True, ensure_ascii=False) + "\n",
-                             encoding="utf-8")
+        self._save()
         return raw
