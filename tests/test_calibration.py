@@ -265,14 +265,16 @@ EMBEDDED = "embedded/smollm2"
 CASSETTE = "tests/cassettes/calibrate_kitchen_embedded.json"
 
 
-def test_shipped_embedded_calibration_is_reproduced_from_its_recording():
+@pytest.mark.parametrize("name", ["kitchen", "barista", "household"])
+def test_shipped_embedded_calibration_is_reproduced_from_its_recording(name):
     from engine.calibration import DATA_FILE, data_hash
     from engine.llm.replay import ReplayLLM
 
-    kitchen = load_domain("kitchen")
-    shipped = Calibration.load(calibration_path(kitchen.path, EMBEDDED))
-    assert shipped.model == EMBEDDED and shipped.data_hash == data_hash(kitchen.path.parent / DATA_FILE)
-    result = calibrate("trees/bt_action.yaml", kitchen, ReplayLLM(CASSETTE), epsilon=shipped.epsilon)
+    domain = load_domain(name)
+    shipped = Calibration.load(calibration_path(domain.path, EMBEDDED))
+    assert shipped.model == EMBEDDED and shipped.data_hash == data_hash(domain.path.parent / DATA_FILE)
+    cassette = f"tests/cassettes/calibrate_{name}_embedded.json"
+    result = calibrate("trees/bt_action.yaml", domain, ReplayLLM(cassette), epsilon=shipped.epsilon)
     assert result.calibration.nodes == shipped.nodes
     assert result.calibration.knowno == shipped.knowno
 
