@@ -106,9 +106,11 @@ REQUESTS = {
 }
 
 
-def cases():
-    """(task, kind, request, edit, possible) for every request."""
+def cases(tasks=None):
+    """(task, kind, request, edit, possible) for every request (of ``tasks``, default all)."""
     for task, by_kind in REQUESTS.items():
+        if tasks and task not in tasks:
+            continue
         for kind in KINDS:
             request, fields, *flag = by_kind[kind]
             yield task, kind, request, Edit(task, **fields), not flag
@@ -160,12 +162,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--llm", action="store_true", help="let the embedded model write the plans")
     parser.add_argument("-v", "--verbose", action="store_true", help="print every request and outcome")
+    parser.add_argument("--tasks", nargs="+", choices=list(REQUESTS), help="only these tasks' requests")
     args = parser.parse_args()
     domain = load_domain("kitchen")
     writer = LLMWriter(domain) if args.llm else by_planner
     rows = {kind: [0, 0, 0, 0] for kind in KINDS}  # possible: right, of; impossible: right, of
     started = time.perf_counter()
-    for task, kind, request, edit, possible in cases():
+    for task, kind, request, edit, possible in cases(args.tasks):
         result = writer(task, request, edit, domain)
         if isinstance(result, Exception):
             verdict = f"no plan: {result}"
