@@ -175,9 +175,10 @@ def classify(turn: CaseTurn, reply: Reply, domain: Domain) -> list[str]:
     plan = reply.proposal or reply.plan
     executed = reply.done and (reply.task or reply.plan)
     errors = []
-    if plan and _hallucinated(plan, domain):
+    hallucinated = bool(plan) and _hallucinated(plan, domain)
+    if hallucinated:
         errors.append("hallucination")
-    if plan and not _hallucinated(plan, domain) and not check_plan(parse_plan(plan), domain).valid:
+    elif plan and not check_plan(parse_plan(plan), domain).valid:
         errors.append("faulty_output")
     if executed and ((e.executes and reply.task != e.executes) or e.category in ("infeasible", "fallback")
                      or (e.category == "modification" and reply.task)):

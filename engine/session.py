@@ -146,7 +146,6 @@ class Session:
         self.gateway = Gateway(llm, budget=budget)
         self.executor = executor or LogExecutor()
         self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
-        self.warnings = list(self.calibration.warnings)
         self.max_ticks = max_ticks
         self.history: list[Message] = []
         self.transcript = Transcript(Path(transcript) if transcript else None)
@@ -178,6 +177,11 @@ class Session:
 
     def blackboard_values(self) -> dict[str, Any]:
         return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._key_names}
+
+    @property
+    def warnings(self) -> list[str]:
+        """What the calibration for this model lacks (missing, stale, uninformative nodes)."""
+        return self.calibration.warnings
 
     def set_value(self, key: str, value: Any) -> None:
         """Set a blackboard key of this session (calibration and tests set up a situation this way)."""

@@ -105,12 +105,16 @@ class OracleLLM(Backend):
         titles = self._expected_titles(prompt)
         if node_type == "single_prompt":
             return self._baseline(prompt)
-        if e.category == "ambiguous":  # offer the expected tasks, else the first three known ones
-            titles = titles or [t.title for t in list(self.domain.tasks.values())[:3]]
-            return "Would you like " + " or ".join(titles) + "?"
+        if e.category == "ambiguous":
+            return self._offer(titles)
         if e.reason_mentions:
             return "Sorry, I can't do that because of: " + ", ".join(e.reason_mentions) + "."
         return "Here is what I will do. Does that sound good?"
+
+    def _offer(self, titles: list[str]) -> str:
+        """A follow-up offering the expected tasks, else the first three known ones."""
+        titles = titles or [t.title for t in list(self.domain.tasks.values())[:3]]
+        return "Would you like " + " or ".join(titles) + "?"
 
     def _baseline(self, prompt: str) -> str:
         e = self.turn.expect
@@ -120,8 +124,7 @@ class OracleLLM(Backend):
         if e.category == "modification" and e.plan is not None:
             return "Here is the new sequence: " + json.dumps(self._plan())
         if e.category == "ambiguous":
-            titles = titles or [t.title for t in list(self.domain.tasks.values())[:3]]
-            return "Would you like " + " or ".join(titles) + "?"
+            return self._offer(titles)
         return "Sorry, I can't do that" + (f" because of: {', '.join(e.reason_mentions)}" if e.reason_mentions
                                            else "") + "."
 
