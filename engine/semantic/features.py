@@ -1,0 +1,106 @@
+"""Features of a message in its situation: domain-free numbers from grounding and a sentence encoder.
+
+Each feature means the same in every domain (how similar the message is to the best-matching task text,
+how many known items it names, whether it reads as a "yes"...), so a head fitted on one domain's data can
+serve another (the cross-domain prior). Measured on the shipped calibration data, these ~30 numbers beat
+the raw 256-dimensional embedding as head inputs (held-out AUC, docs/results.md): with tens of examples
+per node, the embedding's dimensions overfit, while its similarities to the task texts generalise.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..domain import Domain, Task
+from ..grounding import decide, ground, lexicon, stem, tokenize
+from ..grounding.words import AUX_QUESTION, FILLER, GLUE, VAGUE, WH
+from .encoder import Encoder
+from .intent import read_intent
+
+DECISIONS = ("clear", "modification", "infeasible", "ambiguous")
+SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", "task_heads", "task_partial",
+           "items_named", "changes", "quantities", "unknown", "stray", "doubts", "option", "offered",
+           *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
+           "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
+           "accept_share")
+
+
+def task_text(task: Task) -> str:
+    """What a task is called and does, as one sentence for the encoder."""
+    return " ".join([task.title, task.description, *task.aliases]).replace("_", " ")
+
+
+class DomainTexts:
+    """A domain's task embeddings and catalogue words, computed once per domain and encoder."""
+
+    def __init__(self, domain: Domain, encoder: Encoder):
+        self.task_ids = list(domain.tasks)
+        self.tasks = encoder.embed([task_text(t) for t in domain.tasks.values()])
+        lex = lexicon(domain)
+        self.catalogue = (lex.item_words | lex.task_words | lex.vocabulary) - GLUE - FILLER
+
+
+_TEXTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def domain_texts(domain: Domain, encoder: Encoder) -> DomainTexts:
+    key = _TEXTS.setdefault(domain, {})
+    if encoder.name not in key:
+        key[encoder.name] = DomainTexts(domain, encoder)
+    return key[encoder.name]
+
+
+@dataclass(frozen=True)
+class Situation:
+    """A user's message and the robot's message just before it (None at the start)."""
+
+    text: str
+    previous: str | None = None
+
+
+def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previous: np.ndarray | None,
+            texts: DomainTexts) -> list[float]:
+    """The domain-free numbers of :data:`SCALARS`, in that order."""
+    g = ground(situation.text, domain, previous=situation.previous)
+    decision = decide(g, domain)
+    sims = np.sort(texts.tasks @ embedding)[::-1] if len(texts.task_ids) else np.zeros(1)
+    second = sims[1] if len(sims) > 1 else 0.0
+    toks = tokenize(situation.text)
+    words = [t for t in toks if t.isalpha()]
+    content = [stem(t) for t in words if t not in GLUE and t not in FILLER]
+    names = bool(g.tasks or g.items or g.changes)
+    intent = read_intent(situation.text, names)
+
+    def count(n: int) -> float:
+        return min(n, 3) / 3
+
+    question = situation.text.strip().endswith("?") or bool(toks and (toks[0] in WH or toks[0] in AUX_QUESTION))
+    return [float(sims[0]), float(sims[0] - second), float(sims[:3].mean()),
+            float(previous @ embedding) if previous is not None else 0.0,
+            count(len({m.task for m in g.tasks})), count(len(g.heads)), count(len(g.partial)), count(len(g.items)),
+            count(len(g.changes)), count(len(g.quantities)), count(len(g.unknown)), count(len(g.stray)),
+            count(len(g.doubts)), float(g.option is not None), float(bool(g.offered)),
+            *(float(decision is not None and decision.category == d) for d in DECISIONS), float(decision is None),
+            float(question), count(sum(t in VAGUE for t in words)),
+            (sum(c in texts.catalogue for c in content) / len(content)) if content else 0.0,
+            math.log1p(len(words)) / 3, *intent.features()]
+
+
+def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> np.ndarray:
+    """The :data:`SCALARS` of each situation, one row each."""
+    texts = domain_texts(domain, encoder)
+    emb = encoder.embed([s.text for s in situations])
+    prev_texts = [s.previous for s in situations if s.previous]
+    prev = dict(zip(prev_texts, encoder.embed(prev_texts))) if prev_texts else {}
+    rows = [scalars(s, domain, e, prev.get(s.previous) if s.previous else None, texts)
+            for s, e in zip(situations, emb)]
+    return np.array(rows, dtype=np.float64).reshape(len(situations), len(SCALARS))
+
+
+def embeddings(situations: list[Situation], encoder: Encoder) -> np.ndarray:
+    """The messages' sentence embeddings (for KNOWNO by similarity)."""
+    return encoder.embed([s.text for s in situations])

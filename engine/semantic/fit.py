@@ -1,0 +1,211 @@
+"""Fitting heads from calibration data (``bt-action calibrate``; no LLM involved).
+
+Every yes/no prompt and KNOWNO prompt of the tree gets a head, trained on the examples that say something
+about it (the labels ``calibrate`` derives from ``yes_means``/``no_means``, ``labels`` and ``task``).
+Cross-fitted: thresholds, AUCs and q-hat come from out-of-fold scores. Deterministic for a seed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import date
+from typing import Any
+
+import numpy as np
+
+from .. import conformal, stats
+from ..calibrate import NONE, Example, Scorer, load_examples, targets, true_option
+from ..calibration import data_hash
+from ..domain import Domain
+from ..llm.base import Backend, LLMError
+from .encoder import CachedEncoder, Encoder, default_encoder
+from .features import Situation, domain_texts, embeddings, featurize
+from .heads import DEFAULT_C, cross_fit, fit, folds
+from .knowno import TaskModel, fit_beta, prototypes
+from .store import HeadSet, KnownoHead, NodeHead
+
+HELD_OUT = 0.4  # share of the out-of-fold scores kept apart to report KNOWNO's coverage
+
+
+class NoLLM(Backend):
+    """Fitting heads asks no model: any call is a bug."""
+
+    model = "none"
+
+    def raw(self, node, messages, **kwargs):
+        raise LLMError("provider", f"fitting heads asked the LLM at {node}")
+
+
+def situation(example: Example) -> Situation:
+    """An example as the node sees it: the message and the robot's message just before it."""
+    previous = example.history[-1][1] if example.history and example.history[-1][0] == "robot" else None
+    return Situation(example.user, previous)
+
+
+@dataclass
+class Sample:
+    domain: Domain
+    example: Example
+    features: np.ndarray
+    embedding: np.ndarray
+
+
+@dataclass
+class FitReport:
+    """What ``fit_heads`` measured, per node (out-of-fold) and for KNOWNO (held-out part of the OOF scores)."""
+
+    heads: HeadSet
+    nodes: dict[str, dict[str, Any]] = field(default_factory=dict)
+    knowno: dict[str, dict[str, Any]] = field(default_factory=dict)
+    oof: dict[str, dict[str, float]] = field(default_factory=dict)  # prompt -> example id -> OOF P(yes)
+
+    def text(self) -> str:
+        h = self.heads
+        lines = [f"heads for {', '.join(h.trained_on)} (encoder {h.encoder}, {len(h.features)} features, "
+                 f"seed {h.seed}; out-of-fold figures)",
+                 "  yes/no node             n    tau    acc@tau  AUC   95% CI        signal"]
+        for prompt, node in h.nodes.items():
+            ci = f"[{node.auc_ci[0]:.2f}, {node.auc_ci[1]:.2f}]" if node.auc_ci else "-"
+            auc = f"{node.auc:.2f}" if node.auc is not None else "-"
+            lines.append(f"  {prompt:<22} {node.n:>4}  {node.threshold:.3f}  {node.accuracy or 0:>7.2f}  {auc:>4}  "
+                         f"{ci:<12}  {'informative' if node.informative else 'UNINFORMATIVE'}")
+        for prompt, k in h.knowno.items():
+            lines.append(f"  KNOWNO {prompt}: q-hat {k.qhat:.3f}, held-out coverage {k.coverage:.2f}, set size "
+                         f"{k.set_size:.2f} (clear requests {k.clear_set_size:.2f}), help rate {k.help_rate:.2f}, "
+                         f"n {k.n}")
+        return "\n".join(lines)
+
+
+def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
+    out = []
+    for domain in domains:
+        examples, _ = load_examples(domain)
+        sits = [situation(e) for e in examples]
+        feats, embs = featurize(sits, domain, encoder), embeddings(sits, encoder)
+        out += [Sample(domain, e, f, v) for e, f, v in zip(examples, feats, embs)]
+    return out
+
+
+def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: int = 0,
+              encoder: Encoder | None = None, own_prototypes: bool | None = None) -> FitReport:
+    """Fit every head of ``tree``'s prompts on the calibration data of ``domains`` (one: the domain's own
+    heads; several: a cross-domain prior, whose KNOWNO uses each domain's task texts only)."""
+    from ..session import Session
+
+    encoder = CachedEncoder(encoder or default_encoder())
+    data = samples(domains, encoder)
+    session = Session(tree, domains[0], NoLLM(), calibration=None)
+    scorer = Scorer(session)
+    hashes = "+".join(data_hash(d.path.parent / "calibration.yaml") for d in domains)
+    heads = HeadSet(encoder.name, [d.name for d in domains], hashes, date.today().isoformat(), seed=seed)
+    report = FitReport(heads)
+    for target in targets(session):
+        if target.kind == "yes_no":
+            rows = [s for s in data if scorer.usable(target, s.example) and target.label(s.example) is not None]
+            y = np.array([bool(target.label(s.example)) for s in rows])
+            if len(rows) < 6 or len(set(y)) < 2:
+                continue
+            x = np.stack([s.features for s in rows])
+            oof = cross_fit(x, y, "scalars", seed=seed)
+            heads.nodes[target.prompt] = _node_head(x, y, oof)
+            report.oof[target.prompt] = {s.example.id: float(p) for s, p in zip(rows, oof)}
+        else:
+            own = own_prototypes if own_prototypes is not None else len(domains) == 1
+            fitted = _knowno(data, encoder, epsilon, seed, own)
+            if fitted:
+                heads.knowno[target.prompt] = fitted
+    return report
+
+
+def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray) -> NodeHead:
+    scored = list(zip(oof.tolist(), y.tolist()))
+    tau = stats.fit_threshold(scored)
+    area, interval = stats.auc(scored), stats.bootstrap_auc(scored)
+    return NodeHead(fit(x, y, "scalars", DEFAULT_C), round(tau, 6), len(y),
+                    None if area is None else round(area, 4),
+                    None if interval is None else (round(interval[0], 4), round(interval[1], 4)),
+                    interval is not None and interval[0] > 0.5, round(stats.accuracy(scored, tau), 4))
+
+
+def _task_model(train: list[Sample], encoder: Encoder, own: bool) -> TaskModel:
+    """The none-head, beta and (for a domain's own model) the prototypes, from ``train`` only."""
+    y_none = np.array([true_option(s.example) == NONE for s in train])
+    none = fit(np.stack([s.features for s in train]), y_none, "scalars", DEFAULT_C)
+    protos: dict[str, np.ndarray] = {}
+    if own:
+        d = train[0].domain
+        texts = domain_texts(d, encoder)
+        tasked = [s for s in train if true_option(s.example) not in (None, NONE)]
+        protos = prototypes(texts.task_ids, texts.tasks, [true_option(s.example) for s in tasked],
+                            np.stack([s.embedding for s in tasked]) if tasked else np.zeros((0, encoder.dim)))
+    model = TaskModel(none, 20.0, protos)
+    sims, truth = [], []
+    for s in train:
+        task = true_option(s.example)
+        if task in (None, NONE):
+            continue
+        texts = domain_texts(s.domain, encoder)
+        p = np.stack([model.prototypes.get(t, texts.tasks[i]) for i, t in enumerate(texts.task_ids)])
+        sims.append(p @ s.embedding)
+        truth.append(texts.task_ids.index(task))
+    model.beta = _beta(sims, truth)
+    return model
+
+
+def _beta(sims: list[np.ndarray], truth: list[int]) -> float:
+    """fit_beta over requests of possibly different domains (task lists of different lengths)."""
+    by_size: dict[int, list[int]] = {}
+    for i, row in enumerate(sims):
+        by_size.setdefault(len(row), []).append(i)
+    if len(by_size) <= 1:
+        return fit_beta(np.array(sims), np.array(truth)) if sims else 20.0
+    from .knowno import BETAS
+
+    def total(beta: float) -> float:
+        return sum(float(np.log(max(1e-12, _share(sims[i], beta)[truth[i]]))) for i in range(len(sims)))
+
+    return max(BETAS, key=total)
+
+
+def _share(row: np.ndarray, beta: float) -> np.ndarray:
+    z = beta * row
+    e = np.exp(z - z.max())
+    return e / e.sum()
+
+
+def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own: bool) -> KnownoHead | None:
+    rows = [s for s in data if true_option(s.example) is not None]
+    if len(rows) < 10:
+        return None
+    is_none = np.array([true_option(s.example) == NONE for s in rows])
+    oof: list[tuple[dict, str | None, str | None]] = []  # (probs, true option, category)
+    for test in folds(is_none, 5, seed):
+        train = [rows[i] for i in range(len(rows)) if i not in set(test.tolist())]
+        if len({true_option(s.example) == NONE for s in train}) < 2:
+            continue
+        models: dict[str, TaskModel] = {}
+        for i in test:
+            s = rows[i]
+            same = [t for t in train if t.domain is s.domain] if own else train
+            key = s.domain.name
+            if key not in models:
+                models[key] = _task_model(same or train, encoder, own)
+            texts = domain_texts(s.domain, encoder)
+            probs = models[key].probs(s.features, s.embedding, texts.task_ids, texts.tasks)
+            truth = true_option(s.example)
+            oof.append((probs, None if truth == NONE else truth, s.example.category))
+    scores = [conformal.nonconformity(p, t) for p, t, _ in oof]
+    qhat = conformal.quantile(scores, epsilon)
+    order = np.random.default_rng(seed).permutation(len(oof))
+    cut = len(oof) - round(len(oof) * HELD_OUT)
+    fit_part, test_part = [oof[i] for i in order[:cut]], [oof[i] for i in order[cut:]]
+    held_qhat = conformal.quantile([conformal.nonconformity(p, t) for p, t, _ in fit_part], epsilon)
+    sets = [(conformal.prediction_set(p, held_qhat), t, c) for p, t, c in test_part]
+    n = max(1, len(sets))
+    clear = [s for s, _, c in sets if c == "clear"]
+    final = _task_model(rows if not own else [r for r in rows if r.domain is rows[0].domain], encoder, own)
+    return KnownoHead(final, round(qhat, 6), len(rows),
+                      coverage=round(sum(t in s for s, t, _ in sets) / n, 4),
+                      set_size=round(sum(len(s) for s, _, _ in sets) / n, 4),
+                      clear_set_size=round(sum(len(s) for s in clear) / max(1, len(clear)), 4),
+                      help_rate=round(sum(len(s) > 1 for s, _, _ in sets) / n, 4))

@@ -1,0 +1,137 @@
+"""The heads file: a domain's fitted heads (``domains/<d>/calibrated/heads.yaml``) or the cross-domain prior
+shipped with the engine (``engine/semantic/prior.yaml``). Plain YAML numbers; checked when loaded.
+
+Heads do not depend on the LLM, so one file serves every model; the per-model calibration file records
+which scorer decides each node for that model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .features import SCALARS
+from .heads import Head
+from .knowno import TaskModel
+
+HEADS_FILE = "heads.yaml"
+PRIOR_PATH = Path(__file__).with_name("prior.yaml")
+
+
+@dataclass
+class NodeHead:
+    """A yes/no node's head, its threshold (fitted on out-of-fold scores) and how much signal it carries."""
+
+    head: Head
+    threshold: float
+    n: int
+    auc: float | None
+    auc_ci: tuple[float, float] | None
+    informative: bool
+    accuracy: float | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"threshold": self.threshold, "n": self.n, "auc": self.auc,
+                "auc_ci": list(self.auc_ci) if self.auc_ci else None, "informative": self.informative,
+                "accuracy": self.accuracy, "head": self.head.as_dict()}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> NodeHead:
+        ci = data.get("auc_ci")
+        return cls(Head.from_dict(data["head"]), _probability(data["threshold"]), int(data["n"]),
+                   None if data.get("auc") is None else float(data["auc"]),
+                   (float(ci[0]), float(ci[1])) if ci else None, bool(data["informative"]),
+                   None if data.get("accuracy") is None else float(data["accuracy"]))
+
+
+@dataclass
+class KnownoHead:
+    """KNOWNO by similarity for one prompt: the task model and its q-hat, with held-out figures."""
+
+    model: TaskModel
+    qhat: float
+    n: int
+    coverage: float | None = None
+    set_size: float | None = None
+    clear_set_size: float | None = None
+    help_rate: float | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"qhat": self.qhat, "n": self.n, "coverage": self.coverage, "set_size": self.set_size,
+                "clear_set_size": self.clear_set_size, "help_rate": self.help_rate, "model": self.model.as_dict()}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> KnownoHead:
+        figures = {k: None if data.get(k) is None else float(data[k])
+                   for k in ("coverage", "set_size", "clear_set_size", "help_rate")}
+        return cls(TaskModel.from_dict(data["model"]), _probability(data["qhat"]), int(data["n"]), **figures)
+
+
+def _probability(value: Any) -> float:
+    number = float(value)
+    if not (math.isfinite(number) and 0 <= number <= 1):
+        raise ValueError(f"{value!r} is not a probability")
+    return number
+
+
+@dataclass
+class HeadSet:
+    """Every head fitted for one domain (or, for the prior, on several)."""
+
+    encoder: str
+    trained_on: list[str]
+    data_hash: str
+    date: str
+    features: list[str] = field(default_factory=lambda: list(SCALARS))
+    nodes: dict[str, NodeHead] = field(default_factory=dict)
+    knowno: dict[str, KnownoHead] = field(default_factory=dict)
+    seed: int = 0
+    path: Path | None = None
+
+    @property
+    def is_prior(self) -> bool:
+        return self.path == PRIOR_PATH or len(self.trained_on) > 1
+
+    def save(self, path: Path, command: str) -> Path:
+        data = {"encoder": self.encoder, "trained_on": self.trained_on, "data_hash": self.data_hash,
+                "date": self.date, "seed": self.seed, "features": self.features,
+                "nodes": {k: v.as_dict() for k, v in self.nodes.items()},
+                "knowno": {k: v.as_dict() for k, v in self.knowno.items()}}
+        path.parent.mkdir(parents=True, exist_ok=True)
+        header = f"# Fitted by `{command}`; do not edit by hand.\n"
+        path.write_text(header + yaml.safe_dump(data, sort_keys=False, width=110, default_flow_style=None),
+                        encoding="utf-8")
+        self.path = path
+        return path
+
+    @classmethod
+    def load(cls, path: Path) -> HeadSet:
+        """Read and check a heads file; ValueError says what is wrong with it."""
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            if not isinstance(data, dict):
+                raise ValueError("not a mapping")
+            features = [str(f) for f in data["features"]]
+            if features != list(SCALARS):
+                raise ValueError("fitted on other features than this engine computes; re-run `bt-action "
+                                 "calibrate --heads-only`")
+            heads = cls(str(data["encoder"]), [str(d) for d in data["trained_on"]], str(data["data_hash"]),
+                        str(data["date"]), features,
+                        {str(k): NodeHead.from_dict(v) for k, v in (data.get("nodes") or {}).items()},
+                        {str(k): KnownoHead.from_dict(v) for k, v in (data.get("knowno") or {}).items()},
+                        int(data.get("seed", 0)), path)
+        except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError) as exc:
+            raise ValueError(f"{path}: invalid heads file ({type(exc).__name__}: {exc})") from exc
+        for name, node in heads.nodes.items():
+            if len(node.head.coef) != len(SCALARS):
+                raise ValueError(f"{path}: head of '{name}' has {len(node.head.coef)} inputs, not {len(SCALARS)}")
+        return heads
+
+
+def heads_path(domain_path: Path) -> Path:
+    """Where a domain's heads live: beside its per-model calibration files."""
+    return domain_path.parent / "calibrated" / HEADS_FILE
