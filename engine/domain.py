@@ -737,8 +737,16 @@ def _load(path: str | Path) -> tuple[Document | None, list[ConfigError]]:
         doc = read(_domain_file(path))
     except ConfigErrors as exc:
         return None, list(exc.errors)
+    if not isinstance(doc.data, dict) or "domain" not in doc.data:  # not a domain: show nothing of it
+        return doc, [doc.error("", "not a domain file: it has no top-level 'domain' key",
+                               "a domain file starts with `domain: NAME`")]
+    return doc, check_document(doc)
+
+
+def check_document(doc: Document) -> list[ConfigError]:
+    """Every error in a domain document already read: schema, then semantic checks."""
     errors = validate(doc, "domain") + check_domain(doc)
-    return doc, sorted(set(errors), key=ConfigError.sort_key)
+    return sorted(set(errors), key=ConfigError.sort_key)
 
 
 def check_file(path: str | Path) -> list[ConfigError]:

@@ -7,8 +7,30 @@ them from one load. ``RegistrationError`` is a mistake in Python code that regis
 from __future__ import annotations
 
 import difflib
+import reprlib
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
+
+SHOWN_CHARS = 60  # the most characters of a user's value quoted in a message
+
+
+def shorten(text: str, limit: int = SHOWN_CHARS) -> str:
+    """``text`` cut to ``limit`` characters, marked with '...' when cut."""
+    return text if len(text) <= limit else text[: max(limit - 3, 1)] + "..."
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxstring, _REPR.maxother = 3, SHOWN_CHARS, SHOWN_CHARS
+_REPR.maxlist = _REPR.maxtuple = _REPR.maxdict = _REPR.maxset = 4
+
+
+def brief(value: Any) -> str:
+    """A short repr of a user's value for a message: never the whole of a big (or alias-expanded) value."""
+    try:
+        return shorten(_REPR.repr(value), 2 * SHOWN_CHARS)
+    except ValueError:  # an int too long to print
+        return f"<an integer of about {value.bit_length() * 0.30103:.0f} digits>" if isinstance(value, int) else "<value>"
 
 
 class EngineError(Exception):
@@ -39,8 +61,9 @@ class ConfigError:
 
     def __str__(self) -> str:
         where = f"{self.file}:{self.line}:{self.column}" if self.line else self.file
-        text = f"{where}: {self.severity}: {self.pointer or '/'}: {self.message}"
-        return f"{text} ({self.hint})" if self.hint else text
+        # the last guard against a huge key or value in the printed line (callers already shorten values)
+        text = f"{where}: {self.severity}: {shorten(self.pointer or '/', 200)}: {shorten(self.message, 1000)}"
+        return f"{text} ({shorten(self.hint, 500)})" if self.hint else text
 
     def sort_key(self) -> tuple:
         return (self.file, self.line, self.column, self.pointer, self.message)
@@ -74,8 +97,8 @@ class NodeExecutionError(EngineError):
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str:
     """A hint naming the closest known choice, or listing a few known ones."""
-    choices = sorted(set(choices))
-    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    choices = sorted(set(map(str, choices)))
+    close = difflib.get_close_matches(str(word)[:200], choices, n=1, cutoff=0.6)
     if close:
         return f"did you mean '{close[0]}'?"
     if not choices:

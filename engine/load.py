@@ -7,14 +7,16 @@ schema, so one pass shows every error.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from . import schema, source
 from .build import BuiltTree, Substitution, build
 from .check import check_tree
-from .errors import ConfigError, ConfigErrors, EngineError
+from .errors import ConfigError, ConfigErrors, EngineError, shorten
 from .prompts import PromptSet, prompt_set
 from .registry import NodeRegistry, default_registry
+from .resources import trees_dir
 from .spec import TreeSpec, tree_spec
 
 # Top-level key -> file kind, most distinctive first (cases and calibration files also name their `domain`).
@@ -30,28 +32,59 @@ def detect_kind(doc: source.Document) -> str | None:
     return None
 
 
+def _inside(path: Path, roots: list[Path]) -> bool:
+    try:
+        real = Path(os.path.realpath(path))
+        return any(real.is_relative_to(os.path.realpath(root)) for root in roots)
+    except (OSError, ValueError):  # a NUL character, a name too long
+        return False
+
+
+def _prompt_file(tree_doc: source.Document, value: str) -> tuple[source.Document | None, list[ConfigError]]:
+    """The prompt file a tree names: a .yaml file inside the tree's folder (sub-folders included) or
+    among the shipped trees' prompts, holding a top-level ``prompts:``. Nothing of another file is shown."""
+    folder, shown = tree_doc.path.parent, shorten(value)
+
+    def refused(message: str, hint: str = "") -> tuple[None, list[ConfigError]]:
+        return None, [tree_doc.error("/prompts", message, hint or f"paths are relative to {folder}/")]
+
+    path = folder / value
+    if path.suffix not in (".yaml", ".yml"):
+        return refused(f"prompt file '{shown}' is not a .yaml or .yml file")
+    if not _inside(path, [folder, trees_dir()]):
+        return refused(f"prompt file '{shown}' is outside the tree's folder",
+                       f"keep prompt files in {folder}/ or below it, or name the shipped prompts")
+    if not os.path.exists(path):
+        return refused(f"prompt file '{shown}' not found")
+    try:
+        doc = source.read(path)
+    except ConfigErrors as exc:  # errors about the file itself are reported where the tree names it
+        return None, [e if e.line else refused(f"prompt file '{shown}': {e.message}", e.hint)[1][0] for e in exc]
+    if detect_kind(doc) != "prompts":
+        return refused(f"'{shown}' is not a prompt file (it has no top-level 'prompts' key)",
+                       "a prompt file holds `system:` and `prompts:`")
+    return doc, []
+
+
 def _read_prompts(tree_doc: source.Document) -> tuple[PromptSet | None, list[ConfigError]]:
     value = tree_doc.data.get("prompts")
     if value is None:
         return None, []
     if isinstance(value, dict):
         return prompt_set(tree_doc, value, base="/prompts"), []
-    path = (tree_doc.path.parent / value)
-    if not path.is_file():
-        return None, [tree_doc.error("/prompts", f"prompt file '{value}' not found",
-                                     f"paths are relative to {tree_doc.path.parent}/")]
-    try:
-        doc = source.read(path)
-    except ConfigErrors as exc:
-        return None, list(exc)
+    doc, errors = _prompt_file(tree_doc, value)
+    if doc is None:
+        return None, errors
     errors = schema.validate(doc, "prompts")
     return (None if errors else prompt_set(doc, doc.data)), errors
 
 
 def load_tree(path: str | Path, registry: NodeRegistry | None = None) -> TreeSpec:
     """Read, validate and check a tree with its prompts. Raises ``ConfigErrors`` with every error."""
-    registry = registry or default_registry()
-    doc = source.read(path)                                                         # phase 1: read
+    return _load_tree(source.read(path), registry or default_registry())          # phase 1: read
+
+
+def _load_tree(doc: source.Document, registry: NodeRegistry) -> TreeSpec:
     errors = schema.validate_tree(doc, registry)                                    # phase 2: validate
     prompts, prompt_errors = _read_prompts(doc) if not errors else (None, [])
     errors += prompt_errors
@@ -85,10 +118,10 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
                               "'examples' (calibration data) or 'prompts' key", "start the file with one of them")]
     try:
         if kind == "tree":
-            return load_tree(path, registry).warnings
+            return _load_tree(doc, registry or default_registry()).warnings
         elif kind == "domain":
-            from .domain import check_file as check_domain_file
-            return check_domain_file(path)
+            from .domain import check_document
+            return check_document(doc)
         elif kind == "prompts":
             errors = schema.validate(doc, "prompts")
             return errors or prompt_set(doc, doc.data).syntax_errors()

@@ -11,7 +11,7 @@ from jsonschema import Draft202012Validator
 from jsonschema.exceptions import ValidationError, best_match
 from referencing import Registry, Resource
 
-from .errors import ConfigError, did_you_mean
+from .errors import ConfigError, brief, did_you_mean, shorten
 from .resources import schemas_dir
 from .source import Document, pointer_join
 
@@ -159,19 +159,35 @@ def _convert(doc: Document, error: ValidationError, base: str = "") -> list[Conf
         allowed = list(error.schema.get("properties", {}))
         extras = [k for k in error.instance if k not in allowed
                   and not any(re.search(p, k) for p in error.schema.get("patternProperties", {}))]
-        return [doc.error(pointer_join(pointer, k), f"unknown property '{k}'",
+        return [doc.error(pointer_join(pointer, k), f"unknown property '{shorten(k)}'",
                           did_you_mean(k, allowed) or "remove it", key=True) for k in extras]
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return [doc.error(pointer, f"missing required property '{missing}'",
                           _describe(error.schema, missing))]
+    shown = _shown(error.instance, pointer)
     if error.validator == "enum":
-        return [doc.error(pointer, f"{error.instance!r} is not one of the allowed values",
-                          did_you_mean(str(error.instance), map(str, error.validator_value)))]
+        return [doc.error(pointer, f"{shown} is not one of the allowed values",
+                          did_you_mean(brief(error.instance), map(str, error.validator_value)))]
     if error.validator == "const":
-        return [doc.error(pointer, f"expected {error.validator_value!r}, got {error.instance!r}")]
+        return [doc.error(pointer, f"expected {error.validator_value!r}, got {shown}")]
     description = error.schema.get("description", "") if isinstance(error.schema, dict) else ""
-    return [doc.error(pointer, error.message, description[:120])]
+    return [doc.error(pointer, _message(error, shown), description[:120])]
+
+
+def _shown(instance: Any, pointer: str) -> str:
+    """How a message names the offending value: briefly, and never by content for a whole file (which
+    may be any file a user pointed at, such as /etc/passwd)."""
+    if pointer:
+        return brief(instance)
+    kinds = {str: "text", list: "a list", dict: "a mapping", type(None): "empty", bool: "true/false"}
+    return f"the file ({kinds.get(type(instance), 'a number')})"
+
+
+def _message(error: ValidationError, shown: str) -> str:
+    """jsonschema's message with the value it starts with (the whole instance) replaced by ``shown``."""
+    message, whole = error.message, repr(error.instance)
+    return shown + message[len(whole):] if message.startswith(whole) else shorten(message, 300)
 
 
 def _describe(schema: dict, prop: str) -> str:

@@ -525,9 +525,8 @@ def test_check_file_never_raises_for_config_problems(tmp_path, monkeypatch):
     assert errors_of(tmp_path, monkeypatch, "domain: [unclosed\n")[0].startswith(
         "domain.yaml:2:1: error: /: YAML syntax error")
     assert errors_of(tmp_path, monkeypatch, "- just\n- a list\n") == [
-        "domain.yaml:1:1: error: /: ['just', 'a list'] is not of type 'object' (A domain for "
-        "bt-action: the robot's persona, the actions it can perform (typed parameters and their "
-        "effects on items), t)"]
+        "domain.yaml:1:1: error: /: not a domain file: it has no top-level 'domain' key (a domain file "
+        "starts with `domain: NAME`)"]
     assert check_file(tmp_path / "missing.yaml")[0].message.startswith("cannot read file")
 
 

@@ -1,0 +1,3 @@
+tree: passwd
+prompts: ../../../../../../../../etc/passwd
+root: {type: say, text: hi}

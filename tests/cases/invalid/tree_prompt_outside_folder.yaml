@@ -1,0 +1,3 @@
+tree: outside
+prompts: ../../../domains/kitchen/domain.yaml
+root: {type: say, text: hi}

@@ -1,0 +1,2 @@
+tree: loop
+root: &node {type: sequence, children: [*node]}
