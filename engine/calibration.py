@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -47,6 +48,17 @@ class KnownoFit:
 
 
 @dataclass
+class TextFit:
+    """How well the model writes a text prompt: how many of its texts on calibration examples were usable
+    (passed the guard and named what they had to)."""
+
+    passed: int
+    n: int
+    usable: bool
+    prompt_hash: str
+
+
+@dataclass
 class Calibration:
     model: str
     domain: str
@@ -56,6 +68,7 @@ class Calibration:
     nodes: dict[str, NodeFit] = field(default_factory=dict)
     knowno: dict[str, KnownoFit] = field(default_factory=dict)
     objective: str = "balanced_accuracy"
+    texts: dict[str, TextFit] = field(default_factory=dict)
     path: Path | None = None
 
     def save(self, path: Path) -> Path:
@@ -71,11 +84,66 @@ class Calibration:
 
     @classmethod
     def load(cls, path: Path) -> Calibration:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-        nodes = {k: NodeFit(**{**v, "auc_ci": tuple(v["auc_ci"]) if v.get("auc_ci") else None})
-                 for k, v in (data.pop("nodes", None) or {}).items()}
-        knowno = {k: KnownoFit(**v) for k, v in (data.pop("knowno", None) or {}).items()}
-        return cls(**data, nodes=nodes, knowno=knowno, path=path)
+        """Read a calibration file; ``ValueError`` says what is wrong with it (never another exception)."""
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            if not isinstance(data, dict):
+                raise ValueError("not a mapping")
+            nodes = {str(k): _node_fit(v) for k, v in _table(data.pop("nodes", None)).items()}
+            knowno = {str(k): _knowno_fit(v) for k, v in _table(data.pop("knowno", None)).items()}
+            texts = {str(k): TextFit(int(v["passed"]), int(v["n"]), bool(v["usable"]), str(v["prompt_hash"]))
+                     for k, v in _table(data.pop("texts", None)).items()}
+            known = {"model", "domain", "epsilon", "date", "data_hash", "objective"}
+            unknown = set(data) - known
+            if unknown:
+                raise ValueError(f"unknown keys {sorted(unknown)}")
+            calibration = cls(str(data["model"]), str(data["domain"]), _probability(data["epsilon"]),
+                              str(data["date"]), str(data["data_hash"]), nodes, knowno,
+                              str(data.get("objective", "balanced_accuracy")), texts, path)
+        except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, ValueError,
+                AttributeError) as exc:
+            raise ValueError(f"{path}: invalid calibration file ({type(exc).__name__}: {exc}); re-run "
+                             f"`bt-action calibrate`") from None
+        return calibration
+
+
+def _table(value: Any) -> dict:
+    if value is None:
+        return {}
+    if not isinstance(value, dict) or not all(isinstance(v, dict) for v in value.values()):
+        raise ValueError("nodes, knowno and texts must map prompt names to mappings")
+    return value
+
+
+def _probability(value: Any) -> float:
+    number = float(value)
+    if not (math.isfinite(number) and 0 <= number <= 1):
+        raise ValueError(f"{value!r} is not a number between 0 and 1")
+    return number
+
+
+def _optional(value: Any) -> float | None:
+    return None if value is None else _probability(value)
+
+
+def _node_fit(v: dict) -> NodeFit:
+    ci = v.get("auc_ci")
+    if ci is not None and (not isinstance(ci, list) or len(ci) != 2):
+        raise ValueError("auc_ci must be two numbers")
+    return NodeFit(_probability(v["threshold"]), int(v["n"]), _optional(v.get("auc")),
+                   (_probability(ci[0]), _probability(ci[1])) if ci else None, bool(v["informative"]),
+                   str(v["prompt_hash"]), _optional(v.get("accuracy_at_half")), _optional(v.get("accuracy_calibrated")))
+
+
+def _knowno_fit(v: dict) -> KnownoFit:
+    qhat = _probability(v["qhat"])
+    if qhat == 0:
+        raise ValueError("qhat must be above 0")
+    permutations = int(v.get("permutations", 1))
+    if not 1 <= permutations <= 5:
+        raise ValueError("permutations must be 1 to 5")
+    return KnownoFit(qhat, int(v["n"]), str(v["prompt_hash"]), permutations, _optional(v.get("coverage")),
+                     None if v.get("set_size") is None else float(v["set_size"]), _optional(v.get("help_rate")))
 
 
 def model_slug(model: str) -> str:
@@ -137,7 +205,10 @@ def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
             where = f" ({path})" if path else ""
             return Attached(None, prompts, [f"no calibration for model {model.removeprefix('replay:')}{where}: "
                                             f"every yes/no node uses P(yes) >= 0.5; run `bt-action calibrate`"])
-        calibration = Calibration.load(path)
+        try:
+            calibration = Calibration.load(path)
+        except ValueError as exc:
+            return Attached(None, prompts, [f"{exc}; every yes/no node uses P(yes) >= 0.5 meanwhile"])
     attached = Attached(calibration, prompts)
     if domain_path is not None:
         current = data_hash(domain_path.parent / DATA_FILE)

@@ -14,8 +14,8 @@ from .source import pointer_join
 from .spec import NodeSpec, TreeSpec
 
 GLOBAL_VARS = ("history", "user_input", "domain")
-ANSWER_BY_TYPE_PARAM = {"llm_check": "yes_no", "confirm": "yes_no", "llm_choice": "letter",
-                        "knowno": "letter", "llm_text": "text", "llm_json": "json", "plan_edit": "json"}
+ANSWER_BY_TYPE_PARAM = {"llm_check": "yes_no", "confirm": "yes_no", "llm_choice": "letter", "knowno": "letter",
+                        "shortlist": "letter", "llm_text": "text", "llm_json": "json", "plan_edit": "json"}
 
 
 def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:

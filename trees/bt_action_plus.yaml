@@ -52,6 +52,7 @@ root:
       name: new request
       children:
         - {type: unset_key, name: forget last edit, key: edit}
+        - {type: unset_key, name: forget last capability, key: capable}
         - {type: ground_request, name: ground in catalogue, output: grounding}
         - type: selector
           name: decide
@@ -93,7 +94,14 @@ subtrees:
         children:
           - {type: llm_check, name: is ambiguous, prompt: ambiguity, yes_means: ambiguous,
              when_uninformative: fail}
-          - {type: llm_text, name: follow-up question, prompt: follow_up, output: reply}
+          - {type: shortlist, name: likely tasks, prompt: task_options, candidates: candidates}
+          - type: llm_text
+            name: follow-up question
+            prompt: follow_up
+            output: reply
+            fallback: >-
+              I can make a few things that might fit. {% for c in candidates %}Option {{ loop.index }}: {{
+              c.title }}. {% endfor %}Which one would you like, or would you like something else?
           - {type: say, name: ask follow-up, text: "{{ reply }}", category: ambiguous}
           - {type: await_user, name: wait for clarification}
       - type: sequence
@@ -106,7 +114,7 @@ subtrees:
         children:
           - {type: llm_check, name: is physical request, prompt: physical_request,
              yes_means: [clear, modification, infeasible], no_means: [fallback], when_uninformative: fail}
-          - {type: llm_check, name: is capable, prompt: capability, output: capable,
+          - {type: llm_check, name: is capable, prompt: capability, output: capable, reason: decline_reason,
              yes_means: [clear, modification], no_means: [infeasible], when_uninformative: fail}
           - {type: llm_check, name: really needs new plan, prompt: needs_new_plan,
              yes_means: modification, no_means: clear, when_uninformative: fail}
@@ -118,7 +126,14 @@ subtrees:
             name: out of scope
             children:
               - {type: check_key, name: was not capable, key: capable, value: false}
-              - {type: llm_text, name: decline out of scope, prompt: out_of_scope, output: reply}
+              - type: llm_text
+                name: decline out of scope
+                prompt: out_of_scope
+                output: reply
+                fallback: >-
+                  I'm sorry, but I can't do that. {{ decline_reason or "It is not something I can do here." }}
+                  I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
+                  endfor %}.
               - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
               - {type: await_user, name: wait after out of scope}
           - type: sequence
@@ -241,6 +256,13 @@ subtrees:
     name: propose checked plan
     children:
       - {type: validate_plan, name: check plan, plan: plan, errors: plan_errors}
-      - {type: llm_text, name: explain plan, prompt: explain_plan, output: reply}
+      - type: llm_text
+        name: explain plan
+        prompt: explain_plan
+        output: reply
+        fallback: >-
+          This is a new set of steps{% if task %}, changed from {{ task.title }}{% endif %}: {% for step in
+          plan.sequence %}{{ step.action | replace("_", " ") }}{% if not loop.last %}, {% endif %}{% endfor %}.
+          Shall I go ahead?
       - {type: say, name: say plan, text: "{{ reply }}", category: modification}
       - {type: await_user, name: wait for confirmation}

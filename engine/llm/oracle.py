@@ -35,6 +35,7 @@ class OracleLLM(Backend):
     """Answers from the current case turn (set by ``begin_turn``); ``unlabelled`` lists nodes it had to guess."""
 
     has_logprobs = False
+    scorers = "llm"  # the oracle measures the tree's logic: it answers every node itself
 
     def __init__(self, tree, domain, *, noise: float = 0.0, seed: int = 0):
         self.model = "oracle" if not noise else f"oracle+noise{noise:g}"
@@ -55,7 +56,7 @@ class OracleLLM(Backend):
         node_type = behaviour.spec.type if behaviour else ""
         if node_type in ("llm_check", "confirm"):
             return Raw(self._yes_no(node, behaviour.params))
-        if node_type in ("knowno", "llm_choice"):
+        if node_type in ("knowno", "shortlist", "llm_choice"):
             return self._letter(messages[-1]["content"])
         if schema is not None:
             return Raw(json.dumps(self._json(schema)))

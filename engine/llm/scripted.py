@@ -19,6 +19,7 @@ class ScriptedLLM(Backend):
     """
 
     model = "scripted"
+    scorers = "llm"  # it scripts every node's answer: heads must not overrule it
 
     def __init__(self, script: dict[str, Answer | list[Answer]], default: Answer | None = None):
         self.script = {k: (list(v) if isinstance(v, list) else v) for k, v in script.items()}

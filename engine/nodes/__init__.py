@@ -8,10 +8,10 @@ from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
 from .editing import PlanEdit
 from .grounding import CatalogueGuard, GroundRequest
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
-from .planning import Execute, KnowNo, ValidatePlan
+from .planning import Execute, KnowNo, Shortlist, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
-          Execute, GroundRequest, CatalogueGuard, PlanEdit)
+          Execute, GroundRequest, CatalogueGuard, PlanEdit, Shortlist)
 
 
 def _subtree(spec, children, context):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
+from .. import textguard
 from ..llm.base import LLMError
 from ..plan import edit_schema, plan_schema
 from ..registry import Port
@@ -29,6 +30,17 @@ CHECK_PARAMS = {
                        "includes 0.5): decide anyway (the trace says it is a coin flip), or fail / succeed "
                        "without asking the LLM, so the tree moves on to a deterministic guard or asks the user."},
 }
+
+
+def said_reason(text: str) -> str:
+    """A reason in the user's own words, for a decision no model wrote a reason for."""
+    words = text.strip().rstrip(".!?").split()
+    lead = {"please", "can", "could", "would", "will", "you", "me", "i", "i'd", "like", "want", "to", "make",
+            "do", "get", "have", "a", "an", "some", "the", "hi", "hello", "hey", "robot", "kindly", "just"}
+    while len(words) > 1 and words[0].lower().strip(",!") in lead:
+        words.pop(0)
+    phrase = " ".join(words)[:120]
+    return f'"{phrase}" is not something I can do here.' if phrase else ""
 
 
 def categories(value) -> list[str]:
@@ -57,8 +69,17 @@ def expected_answer(params: dict, category: str | None, labels: dict[str, bool])
                                    "and store it here.")), llm=True)
 class LLMCheck(EngineBehaviour):
     def run(self) -> Status:
+        evidence = self.runtime.scorers.yes_no(self, self.runtime)
+        if evidence is not None and (evidence.informative or self.params.get("when_uninformative", "decide")
+                                     == "decide"):
+            if "reason" in self.params:
+                self.write("reason", said_reason(self.runtime.conversation().user_input))
+            return self._decide(evidence.p_yes, evidence.threshold, f"{evidence.scorer}: {evidence.source}",
+                                evidence.informative, scorer=evidence.scorer)
         threshold, source, informative = self.runtime.threshold(self)
         policy = self.params.get("when_uninformative", "decide")
+        if evidence is not None:  # neither the head nor the model carries signal here
+            informative = False
         if not informative and policy != "decide":
             decision = policy == "succeed"
             self.write("output", decision)
@@ -67,14 +88,17 @@ class LLMCheck(EngineBehaviour):
             return Status.SUCCESS if decision else Status.FAILURE
         messages = self.runtime.messages(self, self.params["prompt"])
         p_yes, reason = self.runtime.llm.yes_no(self.path, messages, reason="reason" in self.params)
-        decision = p_yes >= threshold
-        self.write("output", decision)
         if "reason" in self.params:
             self.write("reason", reason)
+        return self._decide(p_yes, threshold, source, informative, scorer="llm")
+
+    def _decide(self, p_yes: float, threshold: float, source: str, informative: bool, scorer: str) -> Status:
+        decision = p_yes >= threshold
+        self.write("output", decision)
         if not informative:
-            source += ", uninformative: a coin flip for this model"
+            source += ", uninformative: a coin flip"
         self.runtime.note(self, p_yes=round(p_yes, 4), threshold=round(threshold, 4), threshold_source=source,
-                          decision=decision)
+                          scorer=scorer, decision=decision)
         self.feedback_message = f"P(yes)={p_yes:.3f} {'>=' if decision else '<'} {threshold:.3f} ({source})"
         return Status.SUCCESS if decision else Status.FAILURE
 
@@ -100,16 +124,41 @@ class LLMChoice(EngineBehaviour):
         return Status.SUCCESS
 
 
-@leaf("llm_text", "action", "Let the LLM write text (a question, an explanation) and store it.",
+@leaf("llm_text", "action",
+      "Let the LLM write text (a question, an explanation) and store it; text that fails the guard (empty, "
+      "too long, looping), or a model whose calibration found its text unusable here, gets `fallback`.",
       params={"prompt": PROMPT,
               "max_tokens": {"type": "integer", "minimum": 1, "maximum": 2048, "default": 160,
-                             "description": "Upper bound on the length of the text."}},
-      required=("prompt",), prompt_params=("prompt",),
+                             "description": "Upper bound on the length of the text."},
+              "fallback": {"type": "string",
+                           "description": "Jinja2 template said instead when the model's text is refused or "
+                                          "the model cannot write this text well (calibrated)."}},
+      required=("prompt",), prompt_params=("prompt",), template_params=("fallback",),
       ports=(Port("output", "out", "Where to store the text.", "reply"),), llm=True)
 class LLMText(EngineBehaviour):
     def run(self) -> Status:
+        fallback = self.params.get("fallback")
+        usable, why = self.runtime.scorers.text_usable(self.params["prompt"])
+        if fallback and not usable:
+            return self._fallback(why)
         messages = self.runtime.messages(self, self.params["prompt"])
-        self.write("output", self.runtime.llm.text(self.path, messages, self.params.get("max_tokens", 160)))
+        try:
+            text = self.runtime.llm.text(self.path, messages, self.params.get("max_tokens", 160))
+        except LLMError as exc:
+            if not fallback or exc.kind == "budget":
+                raise
+            return self._fallback(f"the model gave no text ({exc})")
+        problem = textguard.problem(text)
+        if problem and fallback:
+            return self._fallback(f"the model's text {problem}")
+        if problem:
+            self.runtime.note(self, text_problem=problem)
+        self.write("output", text)
+        return Status.SUCCESS
+
+    def _fallback(self, why: str) -> Status:
+        self.write("output", self.runtime.render(self, self.params["fallback"]))
+        self.runtime.note(self, text="template", why=why)
         return Status.SUCCESS
 
 

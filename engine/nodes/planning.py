@@ -9,12 +9,16 @@ import zlib
 from py_trees.common import Status
 
 from ..conformal import average, prediction_set
+from ..scoring import UNCALIBRATED_SINGLETON
 from ..plan import check_plan, parse_plan
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
 from .dialogue import CATEGORY
 
 NONE_OF_THESE = "none of these"
+KNOWNO_QHAT = {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
+               "description": "Fixed q-hat for the LLM's letter probabilities; overrides calibration and heads "
+                              "(uncalibrated default 0.8)."}
 _WORD = re.compile(r"[a-z0-9]+")
 
 
@@ -50,7 +54,7 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
     """P(option) for each task id and ``None`` (none of these), one map per option order."""
     runtime = node.runtime
     runs = []
-    for order in option_orders(tasks, runtime.session.last_user_input, permutations):
+    for order in option_orders(tasks, runtime.conversation().user_input, permutations):
         options = [task_dict(t) for t in order] + [{"id": None, "title": NONE_OF_THESE, "description": ""}]
         letters = [chr(ord("A") + i) for i in range(len(options))]
         listed = [{"letter": letter, **option} for letter, option in zip(letters, options)]
@@ -65,8 +69,7 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
       "prediction set (options with p >= 1 - q-hat); succeed with one task, fail otherwise (the tasks in "
       "the set are left as candidates for the follow-up question).",
       params={"prompt": PROMPT,
-              "qhat": {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
-                       "description": "Fixed q-hat; overrides calibration (uncalibrated default 0.8)."},
+              "qhat": KNOWNO_QHAT,
               "permutations": {"type": "integer", "minimum": 1, "maximum": 5,
                                "description": "Average the option probabilities over this many option orders "
                                               "(one LLM call each; default: as calibrated, else 1)."},
@@ -81,14 +84,17 @@ class KnowNo(EngineBehaviour):
     def run(self) -> Status:
         runtime = self.runtime
         domain = runtime.domain
-        tasks = preselect(list(domain.tasks.values()), runtime.session.last_user_input, self.params.get("top_k"))
-        qhat, source, permutations = runtime.qhat(self)
-        probs = average(option_runs(self, tasks, permutations))
+        probs, qhat, scorer, source, permutations = task_probabilities(self, self.params.get("top_k"))
         chosen = prediction_set(probs, qhat)
+        if scorer == "llm" and source.startswith("uncalibrated") and len(chosen) == 1 and \
+                probs[chosen[0]] < UNCALIBRATED_SINGLETON:
+            # an uncalibrated model's weak favourite is no reason to act: ask among its top options instead
+            chosen = sorted(probs, key=probs.get, reverse=True)[:3]
+            source += f", no singleton below P {UNCALIBRATED_SINGLETON}"
         real = [task_dict(domain.tasks[t]) for t in chosen if t is not None]
-        title = {t.id: t.title for t in tasks}
+        title = {t.id: t.title for t in domain.tasks.values()}
         runtime.note(self, probs={title.get(k, NONE_OF_THESE): round(v, 4) for k, v in probs.items()},
-                     qhat=round(qhat, 4), qhat_source=source, permutations=permutations,
+                     qhat=round(qhat, 4), qhat_source=source, scorer=scorer, permutations=permutations,
                      prediction_set=[title.get(k, NONE_OF_THESE) for k in chosen])
         if len(chosen) == 1 and real:
             self.write("task", real[0])
@@ -96,6 +102,46 @@ class KnowNo(EngineBehaviour):
             return Status.SUCCESS
         self.write("candidates", real)
         return Status.FAILURE
+
+
+def task_probabilities(node: EngineBehaviour, top_k: int | None):
+    """P(option) for the known tasks (and None), by whichever scorer decides: (probs, q-hat, scorer, source,
+    option orders asked)."""
+    runtime = node.runtime
+    tasks = list(runtime.domain.tasks.values())
+    by_similarity = runtime.scorers.options(node, runtime, tasks)
+    if by_similarity is not None:
+        probs, qhat, scorer, source = by_similarity
+        return probs, qhat, scorer, source, 0
+    tasks = preselect(tasks, runtime.conversation().user_input, top_k)
+    qhat, source, permutations = runtime.qhat(node)
+    return average(option_runs(node, tasks, permutations)), qhat, "llm", source, permutations
+
+
+@leaf("shortlist", "action",
+      "Write the known tasks the request most likely means (KNOWNO's prediction set, padded or cut to "
+      "`least`..`most` by probability), to offer them by name; always succeeds.",
+      params={"prompt": PROMPT,
+              "least": {"type": "integer", "minimum": 1, "maximum": 10, "default": 2,
+                        "description": "Offer at least this many tasks."},
+              "most": {"type": "integer", "minimum": 1, "maximum": 10, "default": 4,
+                       "description": "Offer at most this many tasks."},
+              "qhat": KNOWNO_QHAT},
+      required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
+      ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),), llm=True)
+class Shortlist(EngineBehaviour):
+    def run(self) -> Status:
+        domain = self.runtime.domain
+        probs, qhat, scorer, source, _ = task_probabilities(self, None)
+        ranked = [t for t in sorted(probs, key=probs.get, reverse=True) if t is not None]
+        kept = [t for t in prediction_set(probs, qhat) if t is not None]
+        least, most = self.params.get("least", 2), self.params.get("most", 4)
+        chosen = [t for t in ranked if t in kept][:most]
+        chosen += [t for t in ranked if t not in chosen][:max(0, least - len(chosen))]
+        self.write("candidates", [task_dict(domain.tasks[t]) for t in chosen])
+        self.runtime.note(self, scorer=scorer, qhat_source=source,
+                          shortlist=[domain.tasks[t].title for t in chosen])
+        return Status.SUCCESS
 
 
 @leaf("validate_plan", "condition",

@@ -24,7 +24,10 @@ from .heads import DEFAULT_C, cross_fit, fit, folds
 from .knowno import TaskModel, fit_beta, prototypes
 from .store import HeadSet, KnownoHead, NodeHead
 
-HELD_OUT = 0.4  # share of the out-of-fold scores kept apart to report KNOWNO's coverage
+HELD_OUT = 0.4
+# Heads are class-balanced, so 0.5 is their natural threshold; a fitted one far from it follows a handful of
+# out-of-fold scores (measured: 0.14 for `ambiguity` on the kitchen, which made most requests ambiguous).
+THRESHOLD_RANGE = (0.3, 0.7)  # share of the out-of-fold scores kept apart to report KNOWNO's coverage
 
 
 class NoLLM(Backend):
@@ -119,7 +122,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
 
 def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray) -> NodeHead:
     scored = list(zip(oof.tolist(), y.tolist()))
-    tau = stats.fit_threshold(scored)
+    tau = min(THRESHOLD_RANGE[1], max(THRESHOLD_RANGE[0], stats.fit_threshold(scored)))
     area, interval = stats.auc(scored), stats.bootstrap_auc(scored)
     return NodeHead(fit(x, y, "scalars", DEFAULT_C), round(tau, 6), len(y),
                     None if area is None else round(area, 4),
