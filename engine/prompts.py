@@ -12,29 +12,86 @@ from functools import cache
 from typing import Any
 
 import jinja2
-from jinja2 import meta
+from jinja2 import meta, nodes
+from jinja2.exceptions import SecurityError
+from jinja2.sandbox import ImmutableSandboxedEnvironment
 
-from .errors import ConfigError
+from .errors import ConfigError, EngineError, brief, shorten
 from .source import Document, pointer_join
 
 ANSWERS = ("yes_no", "letter", "text", "json")
 
 
+MAX_REPEAT = 100_000  # the longest text or list a template's `*` may make
+MAX_POWER = 1_000     # the largest exponent a template's `**` may use
+
+
+class TemplateRefused(EngineError):
+    """A template tried something the sandbox forbids (Python internals, a huge repetition); nothing ran."""
+
+
+class UnsafeTemplate(jinja2.TemplateSyntaxError):
+    """A template names a Python internal (an attribute starting with '_'): refused when it is loaded."""
+
+
+class _Sandbox(ImmutableSandboxedEnvironment):
+    """Jinja's immutable sandbox (no attribute starting with '_', no method that mutates a value, ranges of
+    at most 100,000), which also bounds `*` and `**`, so an authored template can neither run code nor
+    allocate or compute without end."""
+
+    intercepted_binops = frozenset({"*", "**"})
+
+    def call_binop(self, context: Any, operator: str, left: Any, right: Any) -> Any:
+        if operator == "**" and isinstance(right, (int, float)) and abs(right) > MAX_POWER:
+            raise SecurityError(f"exponent {brief(right)} is over {MAX_POWER}")
+        if operator == "*":
+            for value, times in ((left, right), (right, left)):
+                if isinstance(value, (str, list, tuple)) and isinstance(times, int) \
+                        and len(value) * times > MAX_REPEAT:
+                    raise SecurityError(f"repetition of {len(value) * times:,} items is over {MAX_REPEAT:,}")
+        return super().call_binop(context, operator, left, right)
+
+
 @cache
 def environment() -> jinja2.Environment:
-    """The one Jinja2 environment: strict about undefined variables, no HTML escaping."""
-    return jinja2.Environment(undefined=jinja2.StrictUndefined, autoescape=False,
-                              keep_trailing_newline=False, trim_blocks=True, lstrip_blocks=True)
+    """The one Jinja2 environment: sandboxed, strict about undefined variables, no HTML escaping."""
+    return _Sandbox(undefined=jinja2.StrictUndefined, autoescape=False,
+                    keep_trailing_newline=False, trim_blocks=True, lstrip_blocks=True)
+
+
+def _internal_name(node: nodes.Node) -> str | None:
+    """The '_' name an attribute access, a constant subscript or an ``attr`` filter reaches, if any."""
+    if isinstance(node, nodes.Getattr):
+        name = node.attr
+    elif isinstance(node, nodes.Getitem) and isinstance(node.arg, nodes.Const):
+        name = node.arg.value
+    elif isinstance(node, nodes.Filter) and node.name == "attr" and node.args \
+            and isinstance(node.args[0], nodes.Const):
+        name = node.args[0].value
+    else:
+        return None
+    return name if isinstance(name, str) and name.startswith("_") else None
 
 
 @cache
 def variables(source: str) -> frozenset[str]:
-    """Top-level variables a template reads (raises ``jinja2.TemplateSyntaxError``)."""
-    return frozenset(meta.find_undeclared_variables(environment().parse(source)))
+    """Top-level variables a template reads; raises ``jinja2.TemplateSyntaxError`` for a syntax error and
+    ``UnsafeTemplate`` (a subclass) for a reach into Python internals."""
+    tree = environment().parse(source)
+    for node in tree.find_all((nodes.Getattr, nodes.Getitem, nodes.Filter)):
+        name = _internal_name(node)
+        if name:
+            raise UnsafeTemplate(f"'{shorten(name)}' is not allowed: templates cannot reach Python internals "
+                                 "(names starting with '_')", node.lineno)
+    return frozenset(meta.find_undeclared_variables(tree))
 
 
 def render(source: str, context: dict[str, Any]) -> str:
-    return environment().from_string(source).render(**context).strip()
+    """Render a template in the sandbox; ``TemplateRefused`` when it reaches for what the sandbox forbids."""
+    try:
+        return environment().from_string(source).render(**context).strip()
+    except (SecurityError, OverflowError) as exc:  # OverflowError: a range over the sandbox's limit
+        raise TemplateRefused(f"template refused by the sandbox: {exc}") from None
 
 
 @dataclass
@@ -80,9 +137,16 @@ class PromptSet:
             try:
                 variables(source)
             except jinja2.TemplateSyntaxError as exc:
-                errors.append(self.doc.error(pointer, f"template syntax error on template line {exc.lineno}: "
-                                                      f"{exc.message}", "see jinja.palletsprojects.com"))
+                errors.append(template_error(self.doc, pointer, exc))
         return errors
+
+
+def template_error(doc: Document, pointer: str, exc: jinja2.TemplateSyntaxError) -> ConfigError:
+    """The error for a template that does not parse, or reaches Python internals."""
+    if isinstance(exc, UnsafeTemplate):
+        return doc.error(pointer, f"template line {exc.lineno}: {exc.message}", "use only the documented variables")
+    return doc.error(pointer, f"template syntax error on template line {exc.lineno}: {exc.message}",
+                     "see jinja.palletsprojects.com")
 
 
 def prompt_set(doc: Document, data: dict[str, Any], base: str = "") -> PromptSet:
