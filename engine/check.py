@@ -8,7 +8,7 @@ import jinja2
 import networkx as nx
 
 from .errors import ConfigError, did_you_mean
-from .prompts import variables
+from .prompts import template_error, variables
 from .registry import NodeRegistry
 from .source import pointer_join
 from .spec import NodeSpec, TreeSpec
@@ -134,11 +134,11 @@ def _ports(tree, nodes, registry, written) -> list[ConfigError]:
     return errors
 
 
-def _template_errors(tree, node, pointer_doc, pointer, source, visible, what) -> list[ConfigError]:
+def _template_errors(tree, node, pointer_doc, pointer, source, visible, what, own=False) -> list[ConfigError]:
     try:
         names = variables(source)
-    except jinja2.TemplateSyntaxError:
-        return []  # reported once by the prompt set's own syntax check
+    except jinja2.TemplateSyntaxError as exc:  # a prompt's is reported once by the prompt set's own check
+        return [template_error(pointer_doc, pointer, exc)] if own else []
     errors = []
     for name in sorted(names - visible):
         errors.append(pointer_doc.error(
@@ -159,7 +159,7 @@ def _prompts(tree, nodes, registry, written) -> list[ConfigError]:
         for param in manifest.template_params:
             if param in node.params:
                 errors += _template_errors(tree, node, tree.doc, pointer_join(node.pointer, param),
-                                           str(node.params[param]), visible, f"'{param}'")
+                                           str(node.params[param]), visible, f"'{param}'", own=True)
         for param in manifest.prompt_params:
             name = node.params.get(param)
             if name is None:
