@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -23,10 +24,10 @@ def _print_errors(errors) -> None:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    from .load import check_file
+    from .load import check_file, files_to_check
 
     errors = []
-    for path in args.files:
+    for path in (file for given in args.files for file in files_to_check(given)):
         found = check_file(path)
         errors += found
         if not any(e.severity == "error" for e in found) and not args.quiet:
@@ -40,9 +41,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     from . import render
     from .load import load_tree
     from .registry import default_registry
+    from .session import resolve_tree
 
     registry = default_registry()
-    tree = load_tree(args.tree, registry)
+    tree = load_tree(resolve_tree(args.tree), registry)
     if args.format == "ascii" and args.output is None:
         print(render.to_ascii(tree, registry, collapse_subtrees=args.collapse_subtrees), end="")
         return 0
@@ -140,12 +142,17 @@ def cmd_check_plan(args: argparse.Namespace) -> int:
     from .domain import load_domain
     from .plan import check_plan, read_plan
 
+    from .source import MAX_FILE_BYTES, read_bytes
+
     domain = load_domain(args.domain)
     name = "<stdin>" if args.plan == "-" else args.plan
+    raw = sys.stdin.buffer.read(MAX_FILE_BYTES + 1) if args.plan == "-" else read_bytes(args.plan)
+    if len(raw) > MAX_FILE_BYTES:
+        raise EngineError(f"{name}: a plan is at most {MAX_FILE_BYTES:,} bytes")
     try:
-        text = sys.stdin.read() if args.plan == "-" else Path(args.plan).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise EngineError(f"{name}: cannot read: {exc.strerror or exc}") from None
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise EngineError(f"{name}: not UTF-8 text") from None
     try:
         report = check_plan(read_plan(text), domain)
     except ValueError as exc:
@@ -443,7 +450,8 @@ def parser() -> argparse.ArgumentParser:
                        description="Check YAML files (tree, prompts, domain or cases, told apart by their top-level "
                                    "key) and print every error as FILE:LINE:COL: error: /pointer: message (hint). "
                                    "Exit 1 when any file has an error.")
-    p.add_argument("files", nargs="+", metavar="FILE", help="YAML files to check")
+    p.add_argument("files", nargs="+", metavar="FILE", help="YAML files to check, or domain folders (their "
+                                                            "domain.yaml, cases.yaml and calibration.yaml)")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing for files without errors")
     p.set_defaults(func=cmd_validate)
 
@@ -451,7 +459,7 @@ def parser() -> argparse.ArgumentParser:
                        description="Draw a tree with py_trees' shapes (selector octagon, sequence box, parallel "
                                    "parallelogram, decorator ellipse); LLM nodes are highlighted and labelled with "
                                    "their prompt; subtrees are clusters. SVG/PNG need graphviz's `dot`.")
-    p.add_argument("tree", help="tree YAML file")
+    p.add_argument("tree", help="tree file or shipped tree name (bt_action_plus, bt_action, baseline)")
     p.add_argument("-o", "--output", help="output file; the suffix picks the format (.dot .svg .png .txt)")
     p.add_argument("--format", choices=["dot", "svg", "png", "ascii"], help="override the format")
     p.add_argument("--collapse-subtrees", action="store_true", help="draw each subtree use as one node")
@@ -544,10 +552,29 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
+def _run(args: argparse.Namespace) -> int:
+    """The command, with the engine's own warnings (a cassette repaired) printed as notes."""
+    import warnings
+
+    from .llm.replay import CassetteWarning
+
+    with warnings.catch_warnings():
+        default = warnings.showwarning
+        warnings.showwarning = lambda message, category, *rest: print(f"note: {message}", file=sys.stderr) \
+            if issubclass(category, CassetteWarning) else default(message, category, *rest)
+        warnings.simplefilter("always", CassetteWarning)
+        code = args.func(args)
+    sys.stdout.flush()  # a closed pipe shows here, not at exit
+    return code
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
-        return args.func(args)
+        return _run(args)
+    except BrokenPipeError:  # `bt-action ... | head`: the reader left; stop quietly, as a tool killed by SIGPIPE
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so the exit flush does not fail too
+        return 141
     except ConfigErrors as exc:
         _print_errors(exc.errors)
         return 1

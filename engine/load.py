@@ -106,8 +106,24 @@ def load_and_build(path: str | Path, registry: NodeRegistry | None = None,
     return build(load_tree(path, registry), registry, substitutions)              # phase 4: build
 
 
+def files_to_check(path: str | Path) -> list[Path]:
+    """The files ``validate`` checks for one argument: a file itself; a domain folder's domain, cases and
+    calibration files (those it has); a folder without a domain is kept, for ``check_file`` to report."""
+    from .calibration import DATA_FILE
+    from .cases import CASES_FILE
+    from .domain import DOMAIN_FILE
+
+    path = Path(path)
+    if not path.is_dir() or not (path / DOMAIN_FILE).is_file():
+        return [path]
+    return [path / name for name in (DOMAIN_FILE, CASES_FILE, DATA_FILE) if (path / name).exists()]
+
+
 def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[ConfigError]:
     """Every error in one file of any kind (tree, domain, prompts, cases); never raises for config."""
+    if Path(path).is_dir():
+        return [ConfigError(str(path), 0, 0, "", "a folder without domain.yaml",
+                            "validate takes YAML files, or domain folders")]
     try:
         doc = source.read(path)
     except ConfigErrors as exc:

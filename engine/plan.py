@@ -10,6 +10,7 @@ from typing import Any
 import yaml
 
 from .domain import Domain, parse_call
+from .errors import brief
 from .edit import ALL
 from .simulation import Problem, flow_problems
 
@@ -90,7 +91,7 @@ def _action_text(entry: Any, index: int) -> str:
         return entry
     if isinstance(entry, dict) and isinstance(entry.get("action"), str):
         return entry["action"]
-    raise ValueError(f"step {index}: expected {{'step': '{index}', 'action': 'name(args)'}}, got {entry!r}")
+    raise ValueError(f"step {index}: expected {{'step': '{index}', 'action': 'name(args)'}}, got {brief(entry)}")
 
 
 def check_plan(plan: Plan, domain: Domain) -> Report:
