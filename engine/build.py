@@ -73,4 +73,5 @@ def build(tree: TreeSpec, registry: NodeRegistry, substitutions: dict[str, Subst
         if key.has_default:
             blackboard.register_key(key.name, access=py_trees.common.Access.WRITE)
             blackboard.set(key.name, key.default)
+    blackboard.unregister(clear=False)  # the values stay; a client left registered would outlive the session
     return BuiltTree(py_trees.trees.BehaviourTree(root), tree, namespace, context.behaviours)

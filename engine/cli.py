@@ -182,14 +182,15 @@ def _backend(args: argparse.Namespace):
         return ReplayLLM(args.replay)
     from .llm.provider import LiteLLM
 
-    backend = LiteLLM(args.model, api_base=args.api_base, timeout=args.timeout)
+    backend = LiteLLM(args.model, api_base=args.api_base, api_key=args.api_key, timeout=args.timeout)
     return RecordingLLM(backend, args.record) if args.record else backend
 
 
 def _session(args: argparse.Namespace, transcript: str | None):
     from .session import Session
 
-    return Session(args.tree, args.domain, _backend(args), transcript=transcript, budget=args.budget)
+    return Session(args.tree, args.domain, _backend(args), transcript=transcript, budget=args.budget,
+                   turn_timeout=args.turn_timeout)
 
 
 def _default_transcript(args: argparse.Namespace) -> str | None:
@@ -334,7 +335,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         backend = _eval_backend(args, tree, domain)
         with _Progress(f"{tree.name}", len(cases)) as progress:
             result = evaluate(tree, domain, backend, cases, jobs=args.jobs, progress=progress.advance,
-                              budget=args.budget)
+                              budget=args.budget, turn_timeout=args.turn_timeout)
         results.append(result)
         if hasattr(backend, "unlabelled"):
             oracle_notes += [f"{tree.name}: {case}: node {node} has no label for {text!r}"
@@ -379,7 +380,7 @@ def _eval_backend(args: argparse.Namespace, tree, domain):
         return ReplayLLM(Path(args.replay) / f"{tree.name}.json")
     from .llm.provider import LiteLLM
 
-    backend = LiteLLM(args.model, api_base=args.api_base, timeout=args.timeout)
+    backend = LiteLLM(args.model, api_base=args.api_base, api_key=args.api_key, timeout=args.timeout)
     return RecordingLLM(backend, Path(args.record) / f"{tree.name}.json") if args.record else backend
 
 
@@ -421,11 +422,19 @@ def _model_args(p: argparse.ArgumentParser) -> None:
                    help="litellm model string: embedded/smollm2 (default, offline), embedded/PATH.gguf, "
                         "gpt-4o-mini, ollama/llama3.2, openai/NAME with --api-base ...")
     p.add_argument("--api-base", help="base URL of an OpenAI-compatible server")
-    p.add_argument("--timeout", type=float, default=60.0, help="seconds per LLM call (default 60)")
+    p.add_argument("--api-key", help="the provider's API key (default: its usual variable, e.g. OPENAI_API_KEY; "
+                                     "none needed for openai/NAME on a local --api-base)")
+    p.add_argument("--timeout", type=float, default=60.0,
+                   help="seconds per LLM call, retries of transient failures included (default 60)")
     cassette = p.add_mutually_exclusive_group()
     cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette "
                                                                "(eval: a folder, one cassette per tree)")
     cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
+
+
+def _turn_timeout_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--turn-timeout", type=float, default=300.0,
+                   help="seconds of LLM calls one turn may take; past it the robot says it is too slow (default 300)")
 
 
 def _conversation_args(p: argparse.ArgumentParser) -> None:
@@ -434,6 +443,7 @@ def _conversation_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
+    _turn_timeout_arg(p)
     p.add_argument("--trace", action="store_true", help="show each decision, its probability and the LLM cost")
     p.add_argument("--transcript", help="JSONL transcript file (default: transcripts/DATE-TREE.jsonl)")
     p.add_argument("--no-transcript", action="store_true", help="write no transcript")
@@ -544,6 +554,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--tag", action="append", help="only cases with this tag (repeatable)")
     p.add_argument("--jobs", type=int, default=1, help="cases run at once (remote providers; default 1)")
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
+    _turn_timeout_arg(p)
     p.add_argument("-o", "--output", help="report folder (default: reports/DOMAIN)")
     p.add_argument("--min-accuracy", type=float, help="exit 1 when a tree's case accuracy is below this (0..1)")
     p.add_argument("--noise-sweep", action="store_true", help="also sweep oracle noise p = 0..0.3")

@@ -116,7 +116,8 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
         else:
             name, args = parse_call(text)
             calls.append((domain.actions[name], args))
-    problems += flow_problems(plan.steps, calls, domain.actions, domain.items, domain.plan_use_up)
+    problems += flow_problems(plan.steps, calls, domain.actions, domain.items, domain.plan_use_up,
+                              domain.limits.max_quantity)
     if domain.plan_end:
         try:
             last = parse_call(plan.steps[-1])[0]

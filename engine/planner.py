@@ -25,7 +25,7 @@ from .domain import Action, Arg, Domain, Task, _allowed_items, parse_call, resol
 from .edit import ALL, Edit
 from .errors import EngineError, did_you_mean
 from .plan import Plan, check_plan
-from .simulation import makers, run, users
+from .simulation import makers, over_limits, run, users
 
 Step = tuple[str, tuple[Arg, ...]]
 
@@ -309,11 +309,11 @@ class Planner:
         return PlanError(f"{self.task.title} always uses the same amount of {item}; change something else")
 
     def check_totals(self, steps: Sequence[Step]) -> None:
-        limit = self.domain.limits.max_quantity
-        for item in {p[0] for s in steps if (p := self.placement(s))}:
-            if self.placed(steps, item) > limit:
-                raise PlanError(f"{self.placed(steps, item)} {item} is more than the {limit} of one thing a plan "
-                                "may hold; ask for fewer")
+        """Raise ``PlanError`` for an item held beyond ``simulation.item_limit`` (the checker's definition)."""
+        domain = self.domain
+        for item, amount, limit, _ in over_limits(self.simulate(steps), domain.items, domain.actions,
+                                                  domain.limits.max_quantity):
+            raise PlanError(f"{amount} {item} is more than the {limit} of one thing a plan may hold; ask for fewer")
 
     # -- quantities --------------------------------------------------------------------------------
 

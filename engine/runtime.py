@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import logging
+import re
 import sys
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from .domain import Domain, Task
 from .llm.base import Gateway
-from .plan import Plan
+from .plan import Plan, check_plan
 from .prompts import PromptSet, render
 
 log = logging.getLogger("bt_action")
@@ -32,6 +33,7 @@ class Turn:
     task: Task | None = None
     proposal: Plan | None = None  # the last plan checked this turn (proposed, or refused by the checker)
     proposal_problems: list[str] = field(default_factory=list)
+    proposal_said_from: int = 0  # how many messages were said before the proposal was checked
     done: bool = False
     waiting: bool = False
     notes: list[dict[str, Any]] = field(default_factory=list)
@@ -56,10 +58,18 @@ class LogExecutor:
         print(f"[executor] {title}: " + " -> ".join(plan.steps), file=stream, flush=True)
 
 
+_ROLE_PREFIX = re.compile(r"\b(robot|user|assistant|system|human)\s*:", re.IGNORECASE)
+
+
 def history_text(history: list[Message]) -> str:
-    """The conversation as prompt text, labelled by each message's real role."""
+    """The conversation as prompt text, one line per message labelled by its real role: line breaks inside
+    a message become spaces and a role label in it loses its colon, so no message reads as another line."""
     label = {"robot": "Robot", "user": "User"}
-    return "\n".join(f"{label.get(m.role, m.role)}: {m.content}" for m in history)
+    return "\n".join(f"{label.get(m.role, m.role)}: {_one_line(m.content)}" for m in history)
+
+
+def _one_line(text: str) -> str:
+    return _ROLE_PREFIX.sub(lambda m: f"{m.group(1)} -", " ".join(str(text).split()))
 
 
 class Runtime:
@@ -72,6 +82,7 @@ class Runtime:
         self.llm: Gateway = session.gateway
         self.executor: Executor = session.executor
         self.turn = Turn()
+        self.shown: list[str] | None = None  # the steps of the plan the user was shown and may now accept
 
     def variables(self, node: Any, extra: dict[str, Any] | None = None) -> dict[str, Any]:
         """Template variables: history, user_input, domain, every blackboard key, and the node's extras."""
@@ -96,18 +107,43 @@ class Runtime:
         if category:
             self.turn.category = category
 
-    def execute(self, node: Any, plan: Plan | None, task: Task | None, category: str | None) -> None:
-        """Hand a known task or a plan to the executor; the conversation's task is then done."""
+    def execute(self, node: Any, plan: Plan | None, task: Task | None, category: str | None, *,
+                confirmed: bool = True) -> bool:
+        """Hand a known task or a plan to the executor (the conversation's task is then done); return whether
+        it ran. The last line of defence: whatever a tree or a model did, the executor gets only what
+        passes ``check_plan`` against the domain, and a plan (not a known task) only if it is the one the
+        user was shown in an earlier turn (``confirmed=False``: the paper's baseline, which runs the plan
+        in its own reply). Anything else is refused: the robot says so and the turn's notes record why."""
+        problems = [] if plan is None or not confirmed or list(plan.steps) == self.shown else \
+            ["it is not the plan the user was shown"]
         plan = plan or Plan([s.text for s in task.steps], task.title)
+        problems += check_plan(plan, self.domain).messages()
+        if problems:
+            self.say("I checked those steps again before starting, and I will not do them: " + problems[0] + ".")
+            self.note(node, refused=task.id if task else plan.title or "plan", problems=problems)
+            return False
         self.executor.execute(plan, task, self.domain)
+        self.shown = None
         self.turn.plan, self.turn.task, self.turn.done = plan, task, True
         if category:
             self.turn.category = category
         self.note(node, executed=task.id if task else plan.title or "plan")
+        return True
 
     def propose(self, plan: Plan | None, problems: list[str]) -> None:
         """Record the plan a node checked this turn (evaluation judges what was proposed, not only run)."""
         self.turn.proposal, self.turn.proposal_problems = plan, list(problems)
+        self.turn.proposal_said_from = len(self.turn.said)
+
+    def end_turn(self, failed: bool) -> None:
+        """After a turn: the plan the user has been shown is the valid proposal said this turn while the
+        robot now waits for the answer. A failed turn changes nothing (the robot only apologised)."""
+        turn = self.turn
+        if failed:
+            return
+        said = turn.proposal is not None and not turn.proposal_problems and turn.waiting and not turn.done \
+            and len(turn.said) > turn.proposal_said_from
+        self.shown = list(turn.proposal.steps) if said else None
 
     def note(self, node: Any, **details: Any) -> None:
         self.turn.notes.append({"node": node.path, **details})

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .calibration import Attached
 from .conformal import UNCALIBRATED_QHAT
 from .domain import Domain
@@ -45,7 +47,7 @@ class Scorers:
         if mode not in MODES:
             raise ValueError(f"scorers must be one of {MODES}, not {mode!r}")
         self.domain, self.calibration, self.mode = domain, calibration, mode
-        self.heads = None
+        self.heads = self.prior = None
         self.warnings: list[str] = []
         self._cache: dict[tuple[str, str | None], Any] = {}
         if mode == "auto":
@@ -73,32 +75,44 @@ class Scorers:
                 self.warnings.append(f"{path} was fitted for {', '.join(heads.trained_on)}, not "
                                      f"{self.domain.name}; ignored")
                 continue
+            if what != "its own heads":
+                self.prior = heads
+                if self.heads is not None:
+                    return
             self.heads, self.heads_source = heads, what
             if what != "its own heads":
                 self.warnings.append(f"domain {self.domain.name} has no heads of its own ({own}): decisions use "
                                      f"the cross-domain prior; run `bt-action calibrate --domain "
                                      f"{self.domain.name} --heads-only`")
-            return
-
-    @property
-    def head_scorer(self) -> str:
-        return "head" if getattr(self, "heads_source", "") == "its own heads" else "prior"
 
     # -- the situation ---------------------------------------------------------------------------
 
-    def _situation(self, runtime: Any):
+    def _situation(self, runtime: Any, heads: Any = None):
         from .semantic.encoder import default_encoder
-        from .semantic.features import Situation, embeddings, featurize
+        from .semantic.features import Situation, embeddings, featurize, neighbours
 
         conversation = runtime.conversation()
-        key = (conversation.user_input, conversation.previous_robot)
+        heads = heads or self.heads
+        key = (conversation.user_input, conversation.previous_robot, heads.uses_neighbours)
         if key not in self._cache:
             self._cache.clear()
-            situation = Situation(*key)
+            situation = Situation(*key[:2])
             encoder = default_encoder()
-            self._cache[key] = (featurize([situation], self.domain, encoder)[0],
-                                embeddings([situation], encoder)[0])
+            features, embedding = featurize([situation], self.domain, encoder)[0], embeddings([situation], encoder)
+            if heads.uses_neighbours:
+                bank, categories = self._bank(encoder)
+                features = np.concatenate([features, neighbours(embedding, bank, categories)[0]])
+            self._cache[key] = (features, embedding[0])
         return self._cache[key]
+
+    def _bank(self, encoder: Any):
+        """The domain's labelled calibration requests, embedded (for the neighbour features)."""
+        if getattr(self, "_bank_cache", None) is None:
+            from .calibrate import load_examples
+
+            examples, _ = load_examples(self.domain)
+            self._bank_cache = (encoder.embed([e.user for e in examples]), [e.category for e in examples])
+        return self._bank_cache
 
     # -- yes/no ----------------------------------------------------------------------------------
 
@@ -111,7 +125,7 @@ class Scorers:
             intent = self.intent(runtime)
             if intent is not None:
                 return intent
-        head = self.heads.nodes.get(prompt) if self.heads else None
+        head, heads = self._node_head(prompt)
         fit, status = self.calibration.node(prompt)
         llm_wins = fit is not None and fit.informative and (head is None or not head.informative or
                                                            (fit.auc or 0) > (head.auc or 0))
@@ -119,12 +133,23 @@ class Scorers:
             return None
         if not head.informative and fit is not None and (fit.auc or 0) > (head.auc or 0):
             return None
-        features, _ = self._situation(runtime)
+        features, _ = self._situation(runtime, heads)
         p = float(head.head.p(features)[0])
-        scorer = self.head_scorer
+        scorer = "prior" if heads.is_prior else "head"
         source = "fitted on the domain's calibration data" if scorer == "head" else \
-            f"cross-domain prior ({', '.join(self.heads.trained_on)})"
+            f"cross-domain prior ({', '.join(heads.trained_on)})"
         return Evidence(p, head.threshold, scorer, source, head.informative, head.auc)
+
+    def _node_head(self, prompt: str):
+        """The domain's head for a prompt, or the prior's where the domain's carries no signal and the prior's
+        does; with the head set it belongs to."""
+        own = self.heads.nodes.get(prompt) if self.heads else None
+        prior = self.prior.nodes.get(prompt) if self.prior else None
+        if own is not None and (own.informative or prior is None or not prior.informative):
+            return own, self.heads
+        if prior is not None:
+            return prior, self.prior
+        return None, None
 
     def llm_rule(self, node: Any) -> tuple[float, str, bool]:
         """The LLM's threshold, its source and whether the model is informative on the node."""
@@ -155,9 +180,14 @@ class Scorers:
         that); a model never measured is trusted, and its text still passes the guard."""
         calibration = self.calibration.calibration
         fit = calibration.texts.get(prompt) if calibration else None
-        if fit is None:
-            return True, "not measured"
-        return fit.usable, f"calibration: {fit.passed}/{fit.n} of the model's texts usable"
+        if fit is not None:
+            return fit.usable, f"calibration: {fit.passed}/{fit.n} of the model's texts usable"
+        if calibration is not None and calibration.nodes:
+            informative = sum(f.informative for f in calibration.nodes.values())
+            if informative * 2 < len(calibration.nodes):
+                return False, (f"the model carries signal on only {informative} of its {len(calibration.nodes)} "
+                               f"calibrated checks: its text is not trusted either")
+        return True, "not measured"
 
     # -- KNOWNO ----------------------------------------------------------------------------------
 
@@ -166,19 +196,53 @@ class Scorers:
         prompt = node.params["prompt"]
         if self.mode == "llm" or node.params.get("qhat") is not None or self.heads is None:
             return None
-        fitted = self.heads.knowno.get(prompt)
+        fitted, heads = self._knowno_head(prompt)
         if fitted is None:
             return None
         from .semantic.encoder import default_encoder
         from .semantic.features import domain_texts
 
-        features, embedding = self._situation(runtime)
+        referent = self._bare_reply(runtime)
+        if referent is not False:  # "yes" / "that one": the task it refers to, or none
+            probs = {t.id: float(t.id == referent) for t in tasks}
+            probs[None] = float(referent is None)
+            return probs, fitted.qhat, "intent", "a bare reply: the task the robot's last message named, if one"
+        features, embedding = self._situation(runtime, heads)
         texts = domain_texts(self.domain, default_encoder())
         wanted = [t.id for t in tasks]
         index = {t: i for i, t in enumerate(texts.task_ids)}
         rows = texts.tasks[[index[t] for t in wanted]]
         probs = fitted.model.probs(features, embedding, wanted, rows)
-        return probs, fitted.qhat, self.head_scorer, "similarity, q-hat fitted on out-of-fold scores"
+        return probs, fitted.qhat, "prior" if heads.is_prior else "head", \
+            "similarity, q-hat fitted on out-of-fold scores"
+
+    def _knowno_head(self, prompt: str):
+        """The domain's KNOWNO model, or the prior's where the prior keeps coverage with smaller sets."""
+        own = self.heads.knowno.get(prompt) if self.heads else None
+        prior = self.prior.knowno.get(prompt) if self.prior else None
+
+        def key(k):
+            return (k.coverage or 0) >= 0.85, -(k.set_size or 99)
+
+        if own is not None and (prior is None or key(own) >= key(prior)):
+            return own, self.heads
+        return (prior, self.prior) if prior is not None else (None, None)
+
+    def _bare_reply(self, runtime: Any) -> str | None | bool:
+        """For a message that only answers ("yes please", "that one"): the one task the robot's previous
+        message named, or None; False when the message says more than an answer."""
+        from .grounding import ground
+        from .semantic.intent import read_intent
+
+        conversation = runtime.conversation()
+        g = ground(conversation.user_input, self.domain)
+        if g.tasks or g.items or g.changes or g.quantities or g.heads or g.partial or \
+                read_intent(conversation.user_input).kind not in ("accept", "reject"):
+            return False
+        if read_intent(conversation.user_input).kind == "reject" or not conversation.previous_robot:
+            return None
+        named = {m.task for m in ground(conversation.previous_robot, self.domain, offered=[]).tasks}
+        return next(iter(named)) if len(named) == 1 else None
 
     def llm_qhat(self, node: Any) -> tuple[float, str, int]:
         """KNOWNO's q-hat for the LLM (fixed, calibrated, or the uncalibrated default) and its option orders."""

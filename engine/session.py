@@ -127,12 +127,15 @@ class Session:
         executor: runs executed tasks/plans (default: print and log).
         transcript: JSONL file to append every event to.
         budget: most LLM calls per turn.
+        turn_timeout: most seconds of LLM calls per turn (None: no bound); a turn past it ends as a
+            "timeout" error (the robot says it is too slow).
         calibration: a ``Calibration`` or its file; by default the domain's file for the model in use
             (``domains/<d>/calibrated/<model>.yaml``). What is missing or stale is in ``warnings``.
     """
 
     def __init__(self, tree: str | Path | TreeSpec = "bt_action_plus", domain: str | Path | Domain = DEFAULT_DOMAIN,
-                 llm: Backend | str | None = None, *, api_base: str | None = None, executor: Any = None,
+                 llm: Backend | str | None = None, *, api_base: str | None = None, api_key: str | None = None,
+                 turn_timeout: float | None = 300.0, executor: Any = None,
                  transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
                  calibration: Calibration | str | Path | None = None, max_ticks: int = 25):
         self.registry = registry or default_registry()
@@ -142,8 +145,8 @@ class Session:
         if llm is None or isinstance(llm, str):
             from .llm.provider import DEFAULT_MODEL, LiteLLM
 
-            llm = LiteLLM(llm or DEFAULT_MODEL, api_base=api_base)
-        self.gateway = Gateway(llm, budget=budget)
+            llm = LiteLLM(llm or DEFAULT_MODEL, api_base=api_base, api_key=api_key)
+        self.gateway = Gateway(llm, budget=budget, turn_seconds=turn_timeout)
         self.executor = executor or LogExecutor()
         self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
         self.max_ticks = max_ticks
@@ -159,6 +162,11 @@ class Session:
         for key in self._key_names:
             self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self._paths = {b.id: path for path, b in self.built.behaviours.items()}
+        self._plan_keys = sorted({b.params["plan"] for b in self.built.behaviours.values()
+                                  if getattr(getattr(b, "manifest", None), "type", None) == "execute"
+                                  and "plan" in b.params})
+        for key in set(self._plan_keys) - set(self._key_names):
+            self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model,
                               warnings=self.warnings)
         self.greeting = self.domain.persona.greeting
@@ -216,6 +224,8 @@ class Session:
             error = self._abort("internal", exc)
         if not turn.said:
             self.runtime.say(NO_MATCH_REPLY, turn.category or "fallback")
+        self.runtime.end_turn(failed=error is not None)
+        self._forget_unshown()
         reply = Reply(" ".join(turn.said), turn.category, turn.plan.as_json() if turn.plan else None,
                       turn.task.id if turn.task else None, turn.done, trace, turn.notes,
                       list(self.gateway.calls), error, turn.proposal.as_json() if turn.proposal else None,
@@ -232,8 +242,36 @@ class Session:
                                                            "Could you say that again?"), "fallback")
         return f"{kind}: {exc}"
 
+    def _forget_unshown(self) -> None:
+        """Unset every blackboard plan an ``execute`` node could run that is not the plan the user was shown
+        (one checked but never said because the turn failed, or left over): after a turn, nothing waits
+        for a confirmation that the user has not seen."""
+        from .plan import parse_plan
+
+        for key in self._plan_keys:
+            if not self._keys.exists(key):
+                continue
+            try:
+                steps = parse_plan(self._keys.get(key)).steps
+            except ValueError:
+                steps = None
+            if steps is None or steps != self.runtime.shown:
+                self._keys.unset(key)
+
     def close(self) -> None:
+        """End the session: close the transcript and release its blackboard (clients, keys and values),
+        which py_trees keeps in process-wide registries."""
         self.transcript.close()
+        blackboard = py_trees.blackboard.Blackboard
+        for client in [c for b in self.built.root.iterate() for c in b.blackboards] + [self._keys]:
+            # Client.unregister fails on a key registered for both reading and writing: each key once
+            for key in {*client.read, *client.write, *client.exclusive}:
+                client.unregister_key(key, clear=True, update_namespace_cache=False)
+            blackboard.clients.pop(client.id(), None)
+        prefix = self.built.namespace + "/"
+        for registry in (blackboard.storage, blackboard.metadata):
+            for key in [k for k in list(registry) if k.startswith(prefix)]:
+                registry.pop(key, None)
 
     def __enter__(self) -> Session:
         return self

@@ -6,6 +6,10 @@ used). ``flow_problems`` turns a run into per-step messages a user and an LLM ca
 ``users`` say which calls make or use an item (for those messages and for the planner).
 
 Used by ``engine.plan.check_plan``, the planner, and the domain loader for every known task.
+
+``item_limit`` is the one definition of how much of an item one plan may hold at once (made and present,
+or taken from the stock): grounding refuses a request beyond it, the planner an edit beyond it, and
+``flow_problems`` (so ``check_plan``, so the executor's last check) a plan beyond it.
 """
 
 from __future__ import annotations
@@ -57,6 +61,7 @@ class Run:
     shortages: list[Shortage] = field(default_factory=list)
     leftovers: list[Leftover] = field(default_factory=list)
     stock: dict[str, int] = field(default_factory=dict)
+    peaks: dict[str, tuple[int, int]] = field(default_factory=dict)  # item: (most in play at once, first step)
 
     @property
     def ok(self) -> bool:
@@ -86,6 +91,10 @@ def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequenc
             stock[item] = have - amount
         for item, amount in produces.items():
             stock[item] = stock.get(item, 0) + amount
+        for item in {*consumes, *produces}:  # in play: made and present, or taken from the stock
+            in_play = abs(stock[item] - (items[item].stock if item in items else 0))
+            if in_play > out.peaks.get(item, (0, 0))[0]:
+                out.peaks[item] = (in_play, number)
         for item in produces:  # a tool used and given back is not made
             net = produces[item] - consumes.get(item, 0)
             if net > 0:
@@ -98,6 +107,36 @@ def run(calls: Sequence[Call | None], items: Mapping[str, Item], use_up: Sequenc
             out.leftovers.append(Leftover(step, item, extra, made[item]))
     out.stock = stock
     return out
+
+
+# --------------------------------------------------------------------------------------------------
+# Limits
+
+
+def item_limit(item: str, items: Mapping[str, Item], actions: Mapping[str, Action | None],
+               max_quantity: int) -> tuple[int, bool]:
+    """The most of ``item`` one plan may hold at once, and whether that is its stock: ``limits.max_quantity``,
+    or the stock where it is smaller and no action makes the item. (A step's own bound is no limit: the
+    planner splits a step beyond it.)"""
+    stock = items[item].stock if item in items else 0
+    if 0 < stock < max_quantity and not makers(item, actions, items):
+        return stock, True
+    return max_quantity, False
+
+
+def over_limits(result: Run, items: Mapping[str, Item], actions: Mapping[str, Action | None],
+                max_quantity: int) -> list[tuple[str, int, int, int]]:
+    """(item, most in play, its limit, the step reaching it) for every item a run holds beyond its
+    ``item_limit``, by step, what is made before what it is made from. An item that runs short is left to
+    its shortage, which already says that there is not that much of it."""
+    found = []
+    short = {s.item for s in result.shortages}
+    in_stock = {name: item.stock > 0 for name, item in items.items()}
+    for item, (amount, step) in sorted(result.peaks.items(), key=lambda p: (p[1][1], in_stock.get(p[0], False))):
+        bound = item_limit(item, items, actions, max_quantity)[0]
+        if amount > bound and item not in short:
+            found.append((item, amount, bound, step))
+    return found
 
 
 # --------------------------------------------------------------------------------------------------
@@ -167,15 +206,20 @@ def template(action: Action, values: Mapping[str, Arg]) -> str:
 
 
 def flow_problems(texts: Sequence[str], calls: Sequence[Call | None], actions: Mapping[str, Action | None],
-                  items: Mapping[str, Item], use_up: Sequence[str] = ()) -> list[Problem]:
+                  items: Mapping[str, Item], use_up: Sequence[str] = (), max_quantity: int | None = None
+                  ) -> list[Problem]:
     """Every order and quantity problem of a plan whose steps are ``texts`` (``calls``: their checked
-    form, None for a step that failed its own checks), by step."""
+    form, None for a step that failed its own checks), by step; with ``max_quantity``, also every item
+    held beyond its ``item_limit``."""
     result = run(calls, items, use_up)
     problems = []
     for short in result.shortages:
         problems.append(_shortage(short, texts, result, actions, items))
     for left in result.leftovers:
         problems.append(_leftover(left, texts, result, actions, items))
+    for item, amount, bound, step in over_limits(result, items, actions, max_quantity) if max_quantity else ():
+        problems.append(Problem(step, f"{texts[step - 1]} brings {item} to {amount}, more than the {bound} of "
+                                      "one thing a plan may hold", "ask for fewer"))
     return sorted(problems, key=lambda p: p.step)
 
 

@@ -534,16 +534,25 @@ def test_a_grounded_edit_is_planned_and_executed(tmp_path):
     path.write_text("""\
 tree: grounded_edit
 root:
-  type: sequence
+  type: selector
   children:
-    - {type: ground_request}
-    - {type: catalogue_guard, decides: modification}
-    - {type: plan_edit}
-    - {type: execute, plan: plan, category: modification}
+    - type: sequence
+      children:
+        - {type: key_exists, key: plan}
+        - {type: execute, plan: plan, category: modification}
+    - type: sequence
+      children:
+        - {type: ground_request}
+        - {type: catalogue_guard, decides: modification}
+        - {type: plan_edit}
+        - {type: validate_plan}
+        - {type: say, text: Shall I?}
+        - {type: await_user}
 """)
     executor = Recorder()
     s = Session(path, "kitchen", ScriptedLLM({}), executor=executor)
-    reply = s.send("full English, hold the beans")
+    assert not s.send("full English, hold the beans").done, "a plan runs only once the user has seen it"
+    reply = s.send("yes")
     assert reply.done and reply.llm_calls == 0
     steps = [step["action"] for step in reply.plan["sequence"]]
     assert not any("beans" in step for step in steps) and "serve()" in steps

@@ -129,7 +129,25 @@ def test_stock_runs_out():
     assert problems("fry_eggs(6)", "fry_eggs(6)", "fry_eggs(1)", "place_on_plate(fried_egg, 10)",
                     "place_on_plate(fried_egg, 3)", "serve()") == [
         "step 3: fry_eggs(1) needs 1 egg but all 12 in stock are used up by then (nothing makes more egg: use "
-        "less of it in the steps before)"]
+        "less of it in the steps before)",
+        "step 3: fry_eggs(1) brings fried_egg to 13, more than the 10 of one thing a plan may hold (ask for fewer)"]
+
+
+def test_no_plan_holds_more_of_an_item_than_grounding_and_the_planner_allow():
+    """One limit: grounding refuses 12 fried eggs and the planner will not plan them, so no plan may hold them."""
+    from engine.grounding import decide, ground
+    from engine.planner import PlanError, apply_edit
+    from engine.edit import Edit
+
+    assert problems("fry_eggs(6)", "fry_eggs(6)", "place_on_plate(fried_egg, 10)", "place_on_plate(fried_egg, 2)",
+                    "serve()") == [
+        "step 2: fry_eggs(6) brings fried_egg to 12, more than the 10 of one thing a plan may hold (ask for fewer)",
+        "step 2: fry_eggs(6) brings egg to 12, more than the 10 of one thing a plan may hold (ask for fewer)"]
+    assert problems("fry_eggs(5)", "place_on_plate(fried_egg, 5)", "fry_eggs(5)", "place_on_plate(fried_egg, 5)",
+                    "serve()") == [], "ten in all, never more than ten at once"
+    assert decide(ground("12 fried eggs", KITCHEN), KITCHEN).category == "infeasible"
+    with pytest.raises(PlanError, match="12 fried_egg is more than the 10"):
+        apply_edit(Edit("bacon_and_egg_sandwich", set={"fried_egg": 12}), KITCHEN)
 
 
 def test_tools_must_be_fetched_and_put_back():
@@ -150,7 +168,9 @@ def test_a_wrong_step_is_not_reported_again_by_the_simulation():
 
 def test_too_many_steps_and_unparsable_steps():
     found = problems(*["toast_bread(1)", "place_on_plate(toasted_bread, 1)"] * 16, "serve()")
-    assert found == ["the plan has 33 steps; at most 30 are allowed"]
+    assert found == ["the plan has 33 steps; at most 30 are allowed",
+                     "step 31: toast_bread(1) brings bread to 16, more than the 10 of one thing a plan may hold "
+                     "(ask for fewer)"]
     assert problems("toast_bread(2", "serve()") == [
         "step 1: toast_bread(2: cannot parse 'toast_bread(2': missing ')' (write each step as a call: "
         "action(arg, arg))"]

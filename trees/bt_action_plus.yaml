@@ -164,7 +164,22 @@ subtrees:
                 children:
                   - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear, no_means: modification,
                      when_uninformative: succeed}
-                  - {type: execute, name: execute known task, task: task, category: clear}
+                  - type: selector
+                    name: act or ask first
+                    children:
+                      - type: sequence
+                        name: every word placed
+                        children:
+                          - {type: grounding_accounts, name: grounding accounts for the request}
+                          - {type: execute, name: execute known task, task: task, category: clear}
+                      - type: sequence
+                        name: make sure first
+                        children:
+                          - type: say
+                            name: ask to make sure
+                            category: ambiguous
+                            text: "Just to be sure: would you like the {{ task.title }}?"
+                          - {type: await_user, name: wait for yes}
               - {type: subtree, name: known but modified, ref: modification}
       - {type: subtree, name: ask which task, ref: offer_candidates}
 
@@ -186,6 +201,12 @@ subtrees:
     type: selector
     name: modification
     children:
+      - type: sequence
+        name: grounding reads the edit
+        children:
+          - {type: catalogue_guard, name: best reading is an edit, decides: modification, reading: lenient,
+             task: task, edit: edit}
+          - {type: subtree, name: propose read edit, ref: propose_edit}
       - type: sequence
         name: infeasible
         children:

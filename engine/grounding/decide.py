@@ -8,7 +8,7 @@ from typing import Any
 
 from ..domain import Domain, Task, resolve_item_ref
 from ..edit import ALL, Edit
-from ..simulation import makers
+from ..simulation import item_limit
 from .parse import Grounding
 
 
@@ -27,10 +27,14 @@ class Decision:
                 "candidates": list(self.candidates), "reason": self.reason}
 
 
-def decide(grounding: Grounding, domain: Domain) -> Decision | None:
-    """The category grounding is sure of, or None (the LLM nodes decide)."""
+def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decision | None:
+    """The category grounding is sure of, or None (the LLM nodes decide).
+
+    ``lenient``: the best reading even where the parse has doubts or words it cannot place -- never a
+    decision on its own, but the edit to propose once another scorer has decided the request is a change.
+    """
     g = grounding
-    if g.doubts:
+    if g.doubts and not lenient:
         return None
     over = _over_limit(g, domain)
     if over:
@@ -41,7 +45,7 @@ def decide(grounding: Grounding, domain: Domain) -> Decision | None:
         reason = (f"I don't have {u['text']}" if u["slot"] == "edit"
                   else f"I don't know how to {u['verb']} {u.get('phrase') or u['text']}")
         return Decision("infeasible", named[0] if len(named) == 1 else None, reason=reason)
-    if g.stray:
+    if g.stray and not lenient:
         return None
     tasks = named
     if g.option is not None:
@@ -91,13 +95,9 @@ def _over_limit(g: Grounding, domain: Domain) -> str | None:
 
 
 def _item_bound(item: str, domain: Domain) -> tuple[int, bool]:
-    """The most of ``item`` one plan may hold, and whether that is its stock: ``limits.max_quantity``, or the
-    stock where it is smaller and no action makes the item. (A step's own bound is no limit: the planner
-    splits a step beyond it.)"""
-    limit, stock = domain.limits.max_quantity, domain.items[item].stock
-    if 0 < stock < limit and not makers(item, domain.actions, domain.items):
-        return stock, True
-    return limit, False
+    """The most of ``item`` one plan may hold, and whether that is its stock (``simulation.item_limit``, the
+    definition the planner and the checker use too)."""
+    return item_limit(item, domain.items, domain.actions, domain.limits.max_quantity)
 
 
 def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:

@@ -2,7 +2,8 @@
 
 Back ends (litellm, replay cassettes, scripted test doubles) implement only ``raw``; scoring and strict
 parsing live here, once. ``Gateway`` adds what a session needs around any back end: a per-turn call
-budget, an in-session cache of identical calls and a record of every call.
+budget and deadline, a cap on answer length, a check of what the back end returned, an in-session cache
+of identical calls and a record of every call.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import json
 import math
 import re
 import time
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -19,6 +21,18 @@ from ..errors import EngineError
 
 YES = ("yes",)
 NO = ("no",)
+# The most characters of an answer the engine reads. Every node asks for at most 2,048 tokens (~8,000
+# characters); a provider that ignores max_tokens must not make the robot say, store or re-parse megabytes.
+# A longer answer is cut here and its Call says how long it was (``truncated``).
+MAX_ANSWER_CHARS = 8192
+MAX_SCORED_STEPS = 64  # scoring reads the first step's log-probabilities only
+_DEADLINE: ContextVar[float | None] = ContextVar("bt_action_turn_deadline", default=None)
+
+
+def seconds_left() -> float | None:
+    """Seconds left before the current turn's deadline (None: no deadline); back ends bound a call by it."""
+    deadline = _DEADLINE.get()
+    return None if deadline is None else deadline - time.monotonic()
 
 
 class LLMError(EngineError):
@@ -56,6 +70,7 @@ class Call:
     p_yes: float | None = None
     probs: dict[str, float] | None = None
     error: str | None = None
+    truncated: int | None = None  # the answer's real length when it was cut to MAX_ANSWER_CHARS
 
     def as_dict(self) -> dict[str, Any]:
         return {k: v for k, v in self.__dict__.items() if v is not None}
@@ -86,6 +101,32 @@ def _mass(top: dict[str, float], words: tuple[str, ...]) -> float:
     return sum(math.exp(lp) for token, lp in top.items() if token.strip().lower() in words)
 
 
+def checked(raw: Any) -> Raw:
+    """``raw`` if it is a well-formed answer (text; log-probabilities <= 0 by string tokens), its text cut to
+    ``MAX_ANSWER_CHARS``; else ``LLMError("unparseable")`` saying what is malformed."""
+    if not isinstance(raw, Raw):
+        raise LLMError("unparseable", f"malformed answer: expected text, got {type(raw).__name__}")
+    if not isinstance(raw.text, str):
+        raise LLMError("unparseable", f"malformed answer: the text is {type(raw.text).__name__}, not a string")
+    top = raw.top_logprobs
+    if top is not None:
+        if not isinstance(top, list) or not all(isinstance(step, dict) for step in top[:MAX_SCORED_STEPS]):
+            raise LLMError("unparseable", "malformed answer: log-probabilities are not a list of token maps")
+        top = [dict(_logprob(token, lp) for token, lp in step.items()) for step in top[:MAX_SCORED_STEPS]]
+    text = raw.text[:MAX_ANSWER_CHARS]
+    return Raw(text, top, raw.prompt_tokens, raw.completion_tokens, raw.seconds)
+
+
+def _logprob(token: Any, lp: Any) -> tuple[str, float]:
+    """A (token, log-probability) pair of an answer, checked: a string token and a finite value <= 0 (a
+    rounding error above 0 is taken as 0)."""
+    if not isinstance(token, str):
+        raise LLMError("unparseable", f"malformed answer: a log-probability's token is {token!r}")
+    if isinstance(lp, bool) or not isinstance(lp, (int, float)) or not math.isfinite(lp) or lp > 1e-3:
+        raise LLMError("unparseable", f"malformed answer: log-probability {lp!r} of token {token[:20]!r}")
+    return token, min(float(lp), 0.0)
+
+
 def score_yes_no(raw: Raw) -> float:
     """P(yes) from the first token's distribution, or 1/0 from a strictly parsed 'yes'/'no'."""
     if raw.top_logprobs:
@@ -105,8 +146,7 @@ def score_letters(raw: Raw, letters: list[str]) -> dict[str, float]:
     """Normalised probability of each option letter, from the first token or a strictly parsed letter."""
     if raw.top_logprobs:
         first = raw.top_logprobs[0]
-        mass = {letter: sum(math.exp(lp) for t, lp in first.items() if t.strip().upper() == letter)
-                for letter in letters}
+        mass = {letter: _mass(first, (letter.lower(),)) for letter in letters}
         total = sum(mass.values())
         if total > 0:
             return {letter: p / total for letter, p in mass.items()}
@@ -136,7 +176,8 @@ def parse_json(raw: Raw, schema: dict[str, Any]) -> Any:
 
 @dataclass
 class Gateway:
-    """A session's access to its back end: budget per turn, cache, retries on unparseable answers, records.
+    """A session's access to its back end: budget and deadline per turn, cache, retries on unparseable
+    answers, records.
 
     Args:
         backend: the model.
@@ -145,19 +186,40 @@ class Gateway:
         retries: extra attempts after an unparseable answer.
         require_logprobs: refuse scored answers without log-probabilities (calibration needs them) instead
             of falling back to 1/0 from the parsed word.
+        turn_seconds: the most seconds of LLM calls in one turn (None: no bound); a turn past it ends with
+            ``LLMError("timeout")``, and a back end that can bound a call is told what is left
+            (``seconds_left``).
     """
 
     backend: Backend
     budget: int = 12
     retries: int = 1
     require_logprobs: bool = False
+    turn_seconds: float | None = None
     calls: list[Call] = field(default_factory=list)
     _cache: dict[str, tuple[Raw, Any]] = field(default_factory=dict)
     _turn_calls: int = 0
+    _deadline: float | None = None
 
     def start_turn(self) -> None:
         self._turn_calls = 0
         self.calls = []
+        self._deadline = None if self.turn_seconds is None else time.monotonic() + self.turn_seconds
+
+    def _check_deadline(self) -> None:
+        if self._deadline is not None and time.monotonic() >= self._deadline:
+            raise LLMError("timeout", f"the turn took more than {self.turn_seconds:g} s of LLM calls")
+
+    def _call(self, node: str, messages, **options) -> tuple[Raw, int]:
+        """One back-end call, told the turn's deadline: its answer checked and capped, and its real length."""
+        token = _DEADLINE.set(self._deadline)
+        try:
+            raw = self.backend.raw(node, messages, **options)
+        finally:
+            _DEADLINE.reset(token)
+        self._check_deadline()
+        answer = checked(raw)
+        return answer, len(raw.text)
 
     def _ask(self, node: str, kind: str, messages, parse, *, max_tokens: int, logprobs: bool = False,
              schema: dict | None = None):
@@ -173,10 +235,11 @@ class Gateway:
         for _ in range(1 + self.retries):
             if self._turn_calls >= self.budget:
                 raise LLMError("budget", f"more than {self.budget} LLM calls in one turn")
+            self._check_deadline()
             self._turn_calls += 1
             started = time.perf_counter()
             try:
-                raw = self.backend.raw(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
+                raw, length = self._call(node, messages, max_tokens=max_tokens, logprobs=logprobs, schema=schema)
                 if logprobs and self.require_logprobs and not raw.top_logprobs:
                     raise LLMError("no_logprobs", f"{self.backend.model} returned no log-probabilities; "
                                                   f"calibration needs a model that reports them (llama.cpp, "
@@ -189,7 +252,9 @@ class Gateway:
                     raise
                 continue
             seconds = raw.seconds if raw.seconds is not None else time.perf_counter() - started
-            self.calls.append(self._record(node, kind, key, seconds, raw, value))
+            call = self._record(node, kind, key, seconds, raw, value)
+            call.truncated = length if length > MAX_ANSWER_CHARS else None
+            self.calls.append(call)
             self._cache[key] = (raw, value)
             return value, raw
         self._cache[key] = (None, last_error)

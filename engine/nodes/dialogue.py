@@ -66,8 +66,9 @@ class SinglePrompt(EngineBehaviour):
                             "modification")
                 return self._wait()
             runtime.say(spoken + " I will now follow the steps to do this.", "modification")
-            runtime.execute(self, plan, None, "modification")
-            return Status.SUCCESS
+            # as in the paper, unconfirmed; the runtime still refuses a plan that fails the domain's checks
+            ran = runtime.execute(self, plan, None, "modification", confirmed=False)
+            return Status.SUCCESS if ran else self._wait()
         if task is not None:
             runtime.say(spoken, "clear")
             runtime.execute(self, None, task, "clear")

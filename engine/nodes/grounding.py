@@ -25,7 +25,9 @@ class GroundRequest(EngineBehaviour):
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
         grounding = ground(session.last_user_input, domain, offered=ids, previous=_previous_robot(session.history))
         decision = decide(grounding, domain)
-        self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None})
+        lenient = decision or decide(grounding, domain, lenient=True)
+        self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
+                              "lenient": lenient.as_dict() if lenient else None})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
@@ -43,7 +45,10 @@ def _previous_robot(history) -> str | None:
 @leaf("catalogue_guard", "condition",
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
-      params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."}},
+      params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
+              "reading": {"enum": ["sure", "lenient"], "default": "sure",
+                          "description": "Grounding's sure decision, or its best reading despite doubts (to "
+                                         "propose an edit once a check has found the request is a change)."}},
       required=("decides",),
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "out", "The known task (clear, modification).", "task"),
@@ -53,7 +58,8 @@ def _previous_robot(history) -> str | None:
 class CatalogueGuard(EngineBehaviour):
     def run(self) -> Status:
         wanted = self.params["decides"]
-        decision = (self.read("grounding") or {}).get("decision")
+        reading = "lenient" if self.params.get("reading") == "lenient" else "decision"
+        decision = (self.read("grounding") or {}).get(reading)
         if not decision or decision["category"] != wanted:
             self.runtime.note(self, decides=wanted, decision=decision["category"] if decision else None)
             return Status.FAILURE
@@ -69,3 +75,22 @@ class CatalogueGuard(EngineBehaviour):
         self.runtime.note(self, decides=wanted, decision=wanted, task=decision["task"],
                           candidates=decision["candidates"], reason=decision["reason"] or None)
         return Status.SUCCESS
+
+
+@leaf("grounding_accounts", "condition",
+      "Succeed when catalogue grounding placed every word of the request (no stray words, unknown things, "
+      "doubts or items outside the task): a decision made by a head or a model may then be acted on at once; "
+      "fail otherwise, so the tree asks before it acts.",
+      ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
+             Port("task", "in", "The task about to be acted on (its items are accounted for).", "task")))
+class GroundingAccounts(EngineBehaviour):
+    def run(self) -> Status:
+        g = self.read("grounding") or {}
+        task = self.read("task")
+        task_id = task["id"] if isinstance(task, dict) else task
+        steps = self.runtime.domain.tasks[task_id].steps if task_id in self.runtime.domain.tasks else ()
+        used = {str(a) for step in steps for a in step.args}
+        loose = [*g.get("stray", []), *(u["text"] for u in g.get("unknown", [])), *g.get("doubts", []),
+                 *(i for i in g.get("items", []) if i not in used), *(str(c.get("op")) for c in g.get("changes", []))]
+        self.runtime.note(self, unplaced=loose)
+        return Status.FAILURE if loose else Status.SUCCESS

@@ -184,7 +184,8 @@ class Execute(EngineBehaviour):
         if task is None and plan is None:
             self.runtime.note(self, error="nothing to execute")
             return Status.FAILURE
-        self.runtime.execute(self, plan, task, self.params.get("category"))
+        if not self.runtime.execute(self, plan, task, self.params.get("category")):
+            return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
         what = task.title if task else (plan.title or "the new plan")
         self.runtime.say(f"Great, I will start on {what} now.")
         return Status.SUCCESS

@@ -22,11 +22,12 @@ from .encoder import Encoder
 from .intent import read_intent
 
 DECISIONS = ("clear", "modification", "infeasible", "ambiguous")
+NEIGHBOURS = ("near_clear", "near_ambiguous", "near_modification", "near_infeasible", "near_fallback")
 SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", "task_heads", "task_partial",
            "items_named", "changes", "quantities", "unknown", "stray", "doubts", "option", "offered",
            *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
            "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
-           "accept_share")
+           "accept_share", "items_outside_task")
 
 
 def task_text(task: Task) -> str:
@@ -40,8 +41,14 @@ class DomainTexts:
     def __init__(self, domain: Domain, encoder: Encoder):
         self.task_ids = list(domain.tasks)
         self.tasks = encoder.embed([task_text(t) for t in domain.tasks.values()])
+        self.task_items = {t.id: _task_items(t, domain) for t in domain.tasks.values()}
         lex = lexicon(domain)
         self.catalogue = (lex.item_words | lex.task_words | lex.vocabulary) - GLUE - FILLER
+
+
+def _task_items(task: Task, domain: Domain) -> set[str]:
+    """Every item a task's steps name."""
+    return {str(a) for step in task.steps for a in step.args if str(a) in domain.items}
 
 
 _TEXTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -78,6 +85,8 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
     def count(n: int) -> float:
         return min(n, 3) / 3
 
+    best = texts.task_ids[int(np.argmax(texts.tasks @ embedding))] if texts.task_ids else None
+    outside = [i for i in g.items if best and i not in texts.task_items[best]]
     question = situation.text.strip().endswith("?") or bool(toks and (toks[0] in WH or toks[0] in AUX_QUESTION))
     return [float(sims[0]), float(sims[0] - second), float(sims[:3].mean()),
             float(previous @ embedding) if previous is not None else 0.0,
@@ -87,7 +96,7 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             *(float(decision is not None and decision.category == d) for d in DECISIONS), float(decision is None),
             float(question), count(sum(t in VAGUE for t in words)),
             (sum(c in texts.catalogue for c in content) / len(content)) if content else 0.0,
-            math.log1p(len(words)) / 3, *intent.features()]
+            math.log1p(len(words)) / 3, *intent.features(), count(len(outside))]
 
 
 def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> np.ndarray:
@@ -104,3 +113,26 @@ def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> 
 def embeddings(situations: list[Situation], encoder: Encoder) -> np.ndarray:
     """The messages' sentence embeddings (for KNOWNO by similarity)."""
     return encoder.embed([s.text for s in situations])
+
+
+def neighbours(embedded: np.ndarray, bank: np.ndarray, bank_categories: list[str | None],
+               exclude: list[int | None] | None = None) -> np.ndarray:
+    """For each message, its highest cosine similarity to the labelled examples of each category in
+    :data:`NEIGHBOURS` (``exclude[i]``: a bank row to leave out, the message itself when it is in the bank)."""
+    out = np.zeros((len(embedded), len(NEIGHBOURS)))
+    if not len(bank) or not len(embedded):
+        return out
+    sims = embedded @ bank.T
+    for i, skip in enumerate(exclude or [None] * len(embedded)):
+        if skip is not None:
+            sims[i, skip] = -1.0
+    for k, name in enumerate(NEIGHBOURS):
+        cols = [j for j, c in enumerate(bank_categories) if c == name.removeprefix("near_")]
+        if cols:
+            out[:, k] = sims[:, cols].max(axis=1)
+    return out
+
+
+def feature_names(with_neighbours: bool) -> list[str]:
+    """The inputs of a head: the scalars, and for a domain's own heads its labelled neighbours."""
+    return [*SCALARS, *(NEIGHBOURS if with_neighbours else ())]

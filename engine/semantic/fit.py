@@ -19,7 +19,7 @@ from ..calibration import data_hash
 from ..domain import Domain
 from ..llm.base import Backend, LLMError
 from .encoder import CachedEncoder, Encoder, default_encoder
-from .features import Situation, domain_texts, embeddings, featurize
+from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
 from .heads import DEFAULT_C, cross_fit, fit, folds
 from .knowno import TaskModel, fit_beta, prototypes
 from .store import HeadSet, KnownoHead, NodeHead
@@ -49,8 +49,10 @@ def situation(example: Example) -> Situation:
 class Sample:
     domain: Domain
     example: Example
-    features: np.ndarray
+    scalars: np.ndarray
+    near: np.ndarray  # NEIGHBOURS, leaving the example itself out
     embedding: np.ndarray
+    features: np.ndarray | None = None  # what the heads get: scalars, plus near for a domain's own heads
 
 
 @dataclass
@@ -85,7 +87,8 @@ def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
         examples, _ = load_examples(domain)
         sits = [situation(e) for e in examples]
         feats, embs = featurize(sits, domain, encoder), embeddings(sits, encoder)
-        out += [Sample(domain, e, f, v) for e, f, v in zip(examples, feats, embs)]
+        near = neighbours(embs, embs, [e.category for e in examples], list(range(len(examples))))
+        out += [Sample(domain, e, f, n, v) for e, f, n, v in zip(examples, feats, near, embs)]
     return out
 
 
@@ -97,10 +100,14 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
 
     encoder = CachedEncoder(encoder or default_encoder())
     data = samples(domains, encoder)
+    own = len(domains) == 1  # a domain's own heads also see its labelled neighbours; the prior cannot
+    for s in data:
+        s.features = np.concatenate([s.scalars, s.near]) if own else s.scalars
     session = Session(tree, domains[0], NoLLM(), calibration=None)
     scorer = Scorer(session)
     hashes = "+".join(data_hash(d.path.parent / "calibration.yaml") for d in domains)
-    heads = HeadSet(encoder.name, [d.name for d in domains], hashes, date.today().isoformat(), seed=seed)
+    heads = HeadSet(encoder.name, [d.name for d in domains], hashes, date.today().isoformat(),
+                    feature_names(own), seed=seed)
     report = FitReport(heads)
     for target in targets(session):
         if target.kind == "yes_no":
@@ -113,8 +120,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
             heads.nodes[target.prompt] = _node_head(x, y, oof)
             report.oof[target.prompt] = {s.example.id: float(p) for s, p in zip(rows, oof)}
         else:
-            own = own_prototypes if own_prototypes is not None else len(domains) == 1
-            fitted = _knowno(data, encoder, epsilon, seed, own)
+            fitted = _knowno(data, encoder, epsilon, seed, own if own_prototypes is None else own_prototypes)
             if fitted:
                 heads.knowno[target.prompt] = fitted
     return report

@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from .features import SCALARS
+from .features import NEIGHBOURS, SCALARS, feature_names
 from .heads import Head
 from .knowno import TaskModel
 
@@ -86,7 +86,7 @@ class HeadSet:
     trained_on: list[str]
     data_hash: str
     date: str
-    features: list[str] = field(default_factory=lambda: list(SCALARS))
+    features: list[str] = field(default_factory=lambda: list(SCALARS))  # the heads' inputs, in order
     nodes: dict[str, NodeHead] = field(default_factory=dict)
     knowno: dict[str, KnownoHead] = field(default_factory=dict)
     seed: int = 0
@@ -116,7 +116,7 @@ class HeadSet:
             if not isinstance(data, dict):
                 raise ValueError("not a mapping")
             features = [str(f) for f in data["features"]]
-            if features != list(SCALARS):
+            if features not in (feature_names(False), feature_names(True)):
                 raise ValueError("fitted on other features than this engine computes; re-run `bt-action "
                                  "calibrate --heads-only`")
             heads = cls(str(data["encoder"]), [str(d) for d in data["trained_on"]], str(data["data_hash"]),
@@ -126,10 +126,14 @@ class HeadSet:
                         int(data.get("seed", 0)), path)
         except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError) as exc:
             raise ValueError(f"{path}: invalid heads file ({type(exc).__name__}: {exc})") from exc
-        for name, node in heads.nodes.items():
-            if len(node.head.coef) != len(SCALARS):
-                raise ValueError(f"{path}: head of '{name}' has {len(node.head.coef)} inputs, not {len(SCALARS)}")
+        heads_inputs = [n.head for n in heads.nodes.values()] + [k.model.none for k in heads.knowno.values()]
+        if any(len(h.coef) != len(features) for h in heads_inputs):
+            raise ValueError(f"{path}: a head's inputs do not match its {len(features)} features")
         return heads
+
+    @property
+    def uses_neighbours(self) -> bool:
+        return self.features[-len(NEIGHBOURS):] == list(NEIGHBOURS)
 
 
 def heads_path(domain_path: Path) -> Path:
