@@ -51,7 +51,12 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
     return labels
 
 
+ITEM_WORDS = 400  # item names are looked for in a message's first 400 words (each word costs every item name)
+
+
 def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | None:
+    if i >= ITEM_WORDS:
+        return None
     best = None
     for p in lex.item_phrases:
         end = i + len(p.words)

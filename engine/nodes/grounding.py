@@ -35,10 +35,15 @@ class GroundRequest(EngineBehaviour):
         return Status.SUCCESS
 
 
+PREVIOUS_CHARS = 2000  # of the robot's previous message, read for the options it offered (~70 ms at most)
+
+
 def _previous_robot(history) -> str | None:
-    """The robot's message just before the user's latest one, if that is how the conversation stands."""
+    """The robot's message just before the user's latest one, if that is how the conversation stands (its
+    first ``PREVIOUS_CHARS`` characters: offers are short, and a model's endless answer must not stall
+    the next turn)."""
     if len(history) >= 2 and history[-1].role == "user" and history[-2].role == "robot":
-        return history[-2].content
+        return history[-2].content[:PREVIOUS_CHARS]
     return None
 
 
