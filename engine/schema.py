@@ -118,8 +118,9 @@ def validate_tree(doc: Document, registry: Any) -> list[ConfigError]:
     errors = validate(doc, "tree", _tree_shape_validator())
     data = doc.data if isinstance(doc.data, dict) else {}
     stack = [("/root", data.get("root"))]
-    stack += [(pointer_join("/subtrees", k), v) for k, v in (data.get("subtrees") or {}).items()
-              if isinstance(data.get("subtrees"), dict)]
+    subtrees = data.get("subtrees")
+    if isinstance(subtrees, dict):
+        stack += [(pointer_join("/subtrees", k), v) for k, v in subtrees.items()]
     while stack:
         pointer, node = stack.pop()
         if not isinstance(node, dict):

@@ -90,6 +90,7 @@ _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when availabl
 
 _YAML = "tag:yaml.org,2002:"
 _PLAIN_TAGS = {_YAML + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
+_MAX_INT_BITS = 14_284  # 10 ** 4300: Python refuses to print a longer integer
 _NON_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
 
 
@@ -118,10 +119,12 @@ def _value_error(node: yaml.Node, loader: Any) -> str | None:
                "null, lists and mappings are)"
     if isinstance(node, yaml.ScalarNode):
         try:
-            loader.construct_object(node)  # cached: construct_document reuses it
+            value = loader.construct_object(node)  # cached: construct_document reuses it
         except (ValueError, OverflowError, yaml.YAMLError) as exc:
             detail = exc.problem if isinstance(exc, yaml.MarkedYAMLError) else str(exc).split(":")[0]
             return f"cannot read {brief(node.value)} as {_tag_name(node.tag)}: {detail}"
+        if isinstance(value, int) and value.bit_length() > _MAX_INT_BITS:  # 0xfff...: fine to read, not to print
+            return f"{brief(node.value)} is a number of more than 4,300 digits"
     return None
 
 

@@ -1,0 +1,3 @@
+tree: t
+root: {type: say, text: hi}
+subtrees: oops
