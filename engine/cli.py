@@ -417,6 +417,33 @@ class _Progress:
         print(f"{self.label}: {self.done}/{self.total} cases", file=sys.stderr, flush=True)
 
 
+def cmd_serve(args: argparse.Namespace) -> int:
+    from .server.app import ServerConfig, serve
+
+    backend = _backend(argparse.Namespace(**{**vars(args), "api_key": args.provider_key}))
+    config = ServerConfig(backend=backend, tree=args.tree, domain=args.domain, state_dir=Path(args.state_dir),
+                          api_key=args.api_key, budget=args.budget, turn_timeout=args.turn_timeout,
+                          workers=args.workers)
+    serve(config, args.host, args.port)
+    return 0
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from .server.app import ServerConfig, serve
+
+    if not Path(args.transcript).is_file():
+        raise EngineError(f"{args.transcript}: no such transcript file")
+    serve(ServerConfig(tree=args.tree, transcript=Path(args.transcript), api_key=args.api_key), args.host, args.port)
+    return 0
+
+
+def _listen_args(p: argparse.ArgumentParser, port: int) -> None:
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1; any other needs --api-key)")
+    p.add_argument("--port", type=int, default=port, help=f"port (default {port})")
+    p.add_argument("--api-key", default=os.environ.get("BT_ACTION_API_KEY"),
+                   help="bearer token every request must carry (default: $BT_ACTION_API_KEY)")
+
+
 def _model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default="embedded/smollm2",
                    help="litellm model string: embedded/smollm2 (default, offline), embedded/PATH.gguf, "
@@ -560,6 +587,36 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--noise-sweep", action="store_true", help="also sweep oracle noise p = 0..0.3")
     p.add_argument("--repetitions", type=int, default=20, help="noise-sweep repetitions per p (default 20)")
     p.set_defaults(func=cmd_eval)
+
+    p = sub.add_parser("serve", help="serve the robot over HTTP + WebSocket, with a live tree view at /",
+                       description="An HTTP + WebSocket server (OpenAPI at /openapi.json): POST /sessions, then POST "
+                                   "/sessions/ID/messages {\"text\": ...} returns the reply; the WebSocket "
+                                   "/sessions/ID/events streams each tick. Sessions are kept in SQLite under "
+                                   "--state-dir and survive a restart. The page at / chats beside the tree diagram.")
+    p.add_argument("--tree", default="bt_action_plus", help="tree file or shipped tree name (default: bt_action_plus)")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
+    p.add_argument("--model", default="embedded/smollm2", help="litellm model string (default: embedded/smollm2)")
+    p.add_argument("--api-base", help="base URL of an OpenAI-compatible server")
+    p.add_argument("--provider-key", help="the model provider's API key (default: its usual variable)")
+    p.add_argument("--timeout", type=float, default=60.0, help="seconds per LLM call (default 60)")
+    cassette = p.add_mutually_exclusive_group()
+    cassette.add_argument("--record", metavar="CASSETTE", help="record every LLM answer to this cassette")
+    cassette.add_argument("--replay", metavar="CASSETTE", help="answer from a recorded cassette (no model)")
+    p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
+    _turn_timeout_arg(p)
+    p.add_argument("--state-dir", default="transcripts/serve",
+                   help="folder of the session store (sessions.sqlite3) and transcripts (default: transcripts/serve)")
+    p.add_argument("--workers", type=int, default=4, help="turns run at once, in threads (default 4)")
+    _listen_args(p, 8000)
+    p.set_defaults(func=cmd_serve)
+
+    p = sub.add_parser("view", help="open a saved transcript read-only in the tree view",
+                       description="Serve the page of `bt-action serve` for a saved JSONL transcript (chat, run, "
+                                   "eval or serve): the conversation, the diagram coloured per tick and a timeline.")
+    p.add_argument("transcript", help="a JSONL transcript file")
+    p.add_argument("--tree", help="tree file or name to draw (default: the tree the transcript names)")
+    _listen_args(p, 8001)
+    p.set_defaults(func=cmd_view)
     return top
 
 

@@ -195,6 +195,30 @@ class Session:
         """Set a blackboard key of this session (calibration and tests set up a situation this way)."""
         self._keys.set(key, value)
 
+    def snapshot(self) -> dict[str, Any]:
+        """The conversation as plain JSON data, for ``restore``: history, the blackboard values that are
+        plain data (others are left out) and the plan the user was shown (the pending proposal)."""
+        values = {}
+        for key, value in self.blackboard_values().items():
+            try:
+                values[key] = json.loads(json.dumps(value))
+            except (TypeError, ValueError):
+                continue
+        return {"history": [[m.role, m.content, m.time] for m in self.history], "blackboard": values,
+                "shown": list(self.runtime.shown) if self.runtime.shown is not None else None}
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Continue a conversation from ``snapshot()``'s data (the transcript is not touched)."""
+        self.history = [Message(str(role), str(content), float(at)) for role, content, at in state["history"]]
+        for key, value in state.get("blackboard", {}).items():
+            if key not in self._key_names:
+                continue
+            if value is not None:
+                self._keys.set(key, value)
+            elif self._keys.exists(key):
+                self._keys.unset(key)
+        self.runtime.shown = state.get("shown")
+
     def _known_keys(self) -> list[str]:
         from .check import written_keys
 
