@@ -2,7 +2,6 @@
 graceful one and `kill -9` mid-turn), on real server processes on 127.0.0.1 with a scripted LLM."""
 
 import json
-import os
 import threading
 import time
 
@@ -235,7 +234,7 @@ def test_sessions_survive_a_restart(tmp_path):
             assert _user_messages(srv, sid)[1] == [f"first of {i}", f"second of {i}"]
 
 
-def test_kill_9_during_a_turn_then_the_conversation_goes_on(tmp_path):
+def test_kill_9_during_a_turn_then_the_conversation_goes_on(tmp_path, monkeypatch):
     state_dir = tmp_path / "state"
     srv = Server(state_dir).start()
     try:
@@ -255,7 +254,7 @@ def test_kill_9_during_a_turn_then_the_conversation_goes_on(tmp_path):
         assert failed == [True], "the client saw the connection die"
     finally:
         srv.stop()
-    os.environ["BT_ACTION_FAST"] = "1"
+    monkeypatch.setenv("BT_ACTION_FAST", "1")  # the retried turn need not be slow
     try:
         srv = Server(state_dir).start()
         restarted = time.monotonic()
@@ -275,7 +274,6 @@ def test_kill_9_during_a_turn_then_the_conversation_goes_on(tmp_path):
         print(f"\nkill -9 mid-turn: restart ready in {restarted - killed:.2f} s, the retried turn answered "
               f"{recovered - killed:.2f} s after the kill")
     finally:
-        os.environ.pop("BT_ACTION_FAST", None)
         srv.stop()
 
 

@@ -32,6 +32,8 @@ async function loadDiagram() {
   const svg = new DOMParser().parseFromString(text, "image/svg+xml").documentElement;
   const box = $("diagram");
   box.replaceChildren(document.importNode(svg, true));
+  state.width = box.querySelector("svg").viewBox.baseVal.width || 1000;
+  zoom(1);
   for (const g of box.querySelectorAll("g.node, g.cluster")) {
     const title = g.querySelector(":scope > title");
     if (!title) continue;
@@ -47,6 +49,13 @@ async function loadDiagram() {
     const [from, to] = (title ? title.textContent : "").split("->");
     state.edges.push({ g, from, to });
   }
+}
+
+function zoom(factor) {
+  const svg = $("diagram").querySelector("svg");
+  if (!svg) return;
+  state.zoom = factor === "fit" ? ($("diagram").clientWidth - 20) / state.width : Math.min(4, Math.max(0.1, (state.zoom || 1) * factor));
+  svg.style.width = `${Math.round(state.width * state.zoom)}px`;
 }
 
 function colour(tick) {
@@ -277,6 +286,9 @@ $("first").addEventListener("click", () => { state.follow = false; setTick(0); }
 $("prev").addEventListener("click", () => step(-1));
 $("next").addEventListener("click", () => step(1));
 $("last").addEventListener("click", () => { state.follow = true; setTick(state.ticks.length - 1); });
+$("zoom-in").addEventListener("click", () => zoom(1.25));
+$("zoom-out").addEventListener("click", () => zoom(0.8));
+$("zoom-fit").addEventListener("click", () => zoom("fit"));
 $("slider").addEventListener("input", (e) => { state.follow = false; setTick(Number(e.target.value)); });
 document.addEventListener("keydown", (e) => {
   if (e.target.tagName === "INPUT") return;  // the slider moves itself
