@@ -284,3 +284,20 @@ def _try(srv, sid, text, message_id) -> bool:
     except OSError:
         return True
     return False
+
+
+def test_ticks_derived_from_a_transcript_split_at_the_root():
+    from engine.server.events import ticks_from_turn, transcript_timeline
+
+    reply = {"trace": [["r/a", "FAILURE"], ["r", "RUNNING"], ["r/a", "SUCCESS"], ["r/b", "RUNNING"], ["r", "RUNNING"]],
+             "notes": [{"node": "r/a", "p_yes": 0.2}, {"node": "r/b", "p_yes": 0.9}]}
+    ticks = ticks_from_turn(1, reply, [{"node": "r/b", "kind": "yes_no", "text": "yes"}], 5.0)
+    assert [[n["path"] for n in t["nodes"]] for t in ticks] == [["r/a", "r"], ["r/a", "r/b", "r"]]
+    assert [[n["node"] for n in t["notes"]] for t in ticks] == [["r/a"], ["r/b"]]
+    assert ticks[1]["calls"][0]["text"] == "yes" and "writes" not in ticks[0]
+    for tick in ticks:
+        jsonschema.validate(tick, TICK)
+    lines = [{"event": "session", "tree": "t"}, {"event": "message", "role": "robot", "content": "hi"},
+             {"event": "message", "role": "user", "content": "go"}, {"event": "turn", "reply": reply, "calls": []}]
+    timeline = transcript_timeline(lines)
+    assert [m["turn"] for m in timeline["messages"]] == [0, 1] and len(timeline["ticks"]) == 2
