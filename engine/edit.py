@@ -20,6 +20,7 @@ class Edit:
         swap: (old, new) pairs ("swap X for Y", "Y instead of X").
         scale: item -> factor (2 = double/extra, 0.5 = half); ``"*"`` scales every quantity of the task.
         set: item -> exact quantity ("three X").
+        then: known tasks to do after it, as they are ("X and then Y", "an X and a Y").
     """
 
     base_task: str
@@ -28,10 +29,11 @@ class Edit:
     swap: tuple[tuple[str, str], ...] = ()
     scale: dict[str, float] = field(default_factory=dict, hash=False)
     set: dict[str, int] = field(default_factory=dict, hash=False)
+    then: tuple[str, ...] = ()
 
     @property
     def is_empty(self) -> bool:
-        return not (self.remove or self.add or self.swap or self.scale or self.set)
+        return not (self.remove or self.add or self.swap or self.scale or self.set or self.then)
 
     def items(self) -> set[str]:
         """Every item the edit names (``*`` excluded)."""
@@ -53,6 +55,8 @@ class Edit:
             out["scale"] = dict(self.scale)
         if self.set:
             out["set"] = dict(self.set)
+        if self.then:
+            out["then"] = list(self.then)
         return out
 
     @classmethod
@@ -61,7 +65,7 @@ class Edit:
         return cls(str(value["base_task"]), tuple(value.get("remove", ())), tuple(value.get("add", ())),
                    tuple((s["old"], s["new"]) for s in value.get("swap", ())),
                    {k: float(v) for k, v in value.get("scale", {}).items()},
-                   {k: int(v) for k, v in value.get("set", {}).items()})
+                   {k: int(v) for k, v in value.get("set", {}).items()}, tuple(value.get("then", ())))
 
     def describe(self) -> str:
         """In words, for explanations and traces: ``<task> without X, with Y instead of Z``."""
@@ -77,4 +81,5 @@ class Edit:
             parts.append(f"{'double' if factor == 2 else f'x{factor:g}'} {what}")
         for item, count in self.set.items():
             parts.append(f"{count} {item}")
+        parts += [f"and then {task}".replace("_", " ") for task in self.then]
         return self.base_task.replace("_", " ") + (" " + ", ".join(parts) if parts else "")

@@ -169,5 +169,6 @@ def edit_schema(domain: Domain) -> dict[str, Any]:
                       "additionalProperties": {"type": "number", "exclusiveMinimum": 0, "maximum": most}},
             "set": {"type": "object", "propertyNames": items,
                     "additionalProperties": {"type": "integer", "minimum": 1, "maximum": most}},
+            "then": {"type": "array", "items": {"enum": sorted(domain.tasks)}, "maxItems": 3},
         },
     }

@@ -53,11 +53,23 @@ def apply_edit(edit: Edit, domain: Domain) -> Plan:
     for item, factor in edit.scale.items():
         steps = planner.scale_all(steps, factor) if item == ALL else planner.scale(steps, item, factor)
     planner.check_totals(steps)
+    for task_id in edit.then:
+        steps = _followed_by(steps, Planner(domain, task_id).base, domain)
     plan = Plan([text(s) for s in steps], edit.describe())
     report = check_plan(plan, domain)
     if not report.valid:  # a planner bug, never the user's: say so plainly
         raise PlanError("the edited plan does not check out: " + "; ".join(report.messages()))
     return plan
+
+
+def _followed_by(first: list[Step], then: list[Step], domain: Domain) -> list[Step]:
+    """One plan doing ``first`` and then ``then``: ``first``'s closing steps (``plans.end_with`` actions)
+    are left out where ``then`` ends the same way, so the combined plan ends once."""
+    ends = set(domain.plan_end)
+    trimmed = list(first)
+    while trimmed and trimmed[-1][0] in ends and then and then[-1][0] in ends:
+        trimmed.pop()
+    return [*trimmed, *then]
 
 
 def text(step: Step) -> str:

@@ -43,14 +43,16 @@ class Evidence:
 class Scorers:
     """One session's scorers (the semantic layer is loaded only when a head exists and mode is auto)."""
 
-    def __init__(self, domain: Domain, calibration: Attached, mode: str = "auto"):
+    def __init__(self, domain: Domain, calibration: Attached, mode: str = "auto", heads: Any = None):
         if mode not in MODES:
             raise ValueError(f"scorers must be one of {MODES}, not {mode!r}")
         self.domain, self.calibration, self.mode = domain, calibration, mode
         self.heads = self.prior = None
         self.warnings: list[str] = []
-        self._cache: dict[tuple[str, str | None], Any] = {}
-        if mode == "auto":
+        self._cache: dict[tuple, Any] = {}
+        if heads is not None:  # given (calibration measures a tree with heads that never saw the example)
+            self.heads, self.heads_source = heads, "given"
+        elif mode == "auto":
             self._load_heads()
 
     # -- loading ---------------------------------------------------------------------------------
@@ -229,20 +231,11 @@ class Scorers:
         return (prior, self.prior) if prior is not None else (None, None)
 
     def _bare_reply(self, runtime: Any) -> str | None | bool:
-        """For a message that only answers ("yes please", "that one"): the one task the robot's previous
-        message named, or None; False when the message says more than an answer."""
-        from .grounding import ground
-        from .semantic.intent import read_intent
+        """See :func:`engine.semantic.intent.referent`."""
+        from .semantic.intent import referent
 
         conversation = runtime.conversation()
-        g = ground(conversation.user_input, self.domain)
-        if g.tasks or g.items or g.changes or g.quantities or g.heads or g.partial or \
-                read_intent(conversation.user_input).kind not in ("accept", "reject"):
-            return False
-        if read_intent(conversation.user_input).kind == "reject" or not conversation.previous_robot:
-            return None
-        named = {m.task for m in ground(conversation.previous_robot, self.domain, offered=[]).tasks}
-        return next(iter(named)) if len(named) == 1 else None
+        return referent(conversation.user_input, conversation.previous_robot, self.domain)
 
     def llm_qhat(self, node: Any) -> tuple[float, str, int]:
         """KNOWNO's q-hat for the LLM (fixed, calibrated, or the uncalibrated default) and its option orders."""

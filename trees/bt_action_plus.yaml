@@ -100,8 +100,9 @@ subtrees:
             prompt: follow_up
             output: reply
             fallback: >-
-              I can make a few things that might fit. {% for c in candidates %}Option {{ loop.index }}: {{
-              c.title }}. {% endfor %}Which one would you like, or would you like something else?
+              {% if candidates | length == 1 %}Did you mean the {{ candidates[0].title }}?{% else %}I can do a
+              few things that might fit. {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {%
+              endfor %}Which one would you like, or would you like something else?{% endif %}
           - {type: say, name: ask follow-up, text: "{{ reply }}", category: ambiguous}
           - {type: await_user, name: wait for clarification}
       - type: sequence
@@ -136,17 +137,20 @@ subtrees:
                   endfor %}.
               - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
               - {type: await_user, name: wait after out of scope}
-          - type: sequence
-            name: ask the user
-            children:
-              - type: say
-                name: say what can be done
-                category: fallback
-                text: >-
-                  I'm not sure what you would like. I can do these: {% for t in domain.tasks %}{{ t.title
-                  }}{% if not loop.last %}, {% endif %}{% endfor %}. I can also change one of them for you.
-                  What would you like?
-              - {type: await_user, name: wait after asking}
+          - {type: subtree, name: ask the user, ref: ask_the_user}
+
+  ask_the_user:
+    type: sequence
+    name: ask the user
+    children:
+      - type: say
+        name: say what can be done
+        category: fallback
+        text: >-
+          I'm not sure what you would like. I can do these: {% for t in domain.tasks %}{{ t.title
+          }}{% if not loop.last %}, {% endif %}{% endfor %}. I can also change one of them for you.
+          What would you like?
+      - {type: await_user, name: wait after asking}
 
   map_known_task:
     type: selector
@@ -173,8 +177,15 @@ subtrees:
                           - {type: grounding_accounts, name: grounding accounts for the request}
                           - {type: execute, name: execute known task, task: task, category: clear}
                       - type: sequence
+                        name: a change after all
+                        children:
+                          - {type: catalogue_guard, name: best reading is a change, decides: modification,
+                             reading: lenient, task: task, edit: edit}
+                          - {type: subtree, name: propose the change, ref: propose_edit}
+                      - type: sequence
                         name: make sure first
                         children:
+                          - {type: grounding_accounts, name: only unclear words, ignore: [stray]}
                           - type: say
                             name: ask to make sure
                             category: ambiguous
@@ -269,7 +280,10 @@ subtrees:
           endif %}{% if edit.scale is defined %}{% for item, factor in edit.scale.items() %}, {{ "double" if
           factor == 2 else "half" if factor == 0.5 else factor ~ " times" }} {{ "everything" if item == "*" else
           item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.set is defined %}{% for item, n in
-          edit.set.items() %}, {{ n }} {{ item | replace("_", " ") }}{% endfor %}{% endif %}. Shall I go ahead?
+          edit.set.items() %}, {{ n }} {{ item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.then is
+          defined %}{% for t in edit.then %}, and then the {{ (domain.tasks | selectattr("id", "equalto", t) |
+          first).title }}{% endfor %}{% endif %}.
+          Shall I go ahead?
       - {type: await_user, name: wait for grounded confirmation}
 
   propose_checked_plan:

@@ -12,6 +12,9 @@ from ..simulation import item_limit
 from .parse import Grounding
 
 
+COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
+
+
 @dataclass(frozen=True)
 class Decision:
     """What grounding decided: the category and what goes with it."""
@@ -61,9 +64,15 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         same = len({(m.start, m.end) for m in g.tasks}) == 1
         if (same or g.joined in ("or", "either")) and not g.changes:
             return Decision("ambiguous", candidates=tuple(tasks))
+        if g.joined in COMBINING and not g.changes and not g.quantities and len(tasks) <= 4:
+            return Decision("modification", tasks[0], Edit(tasks[0], then=tuple(tasks[1:])))
         return None
+    if lenient and not tasks:
+        tasks, changes = _by_analogy(g, domain)
+        if tasks:
+            g = Grounding(**{**g.__dict__, "changes": changes})
     if tasks:
-        edit = _edit(tasks[0], g.changes, domain)
+        edit = _edit(tasks[0], g.changes, domain, lenient)
         if edit is None:
             return None
         if edit.is_empty:
@@ -110,8 +119,32 @@ def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
     return amounts
 
 
-def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain) -> Edit | None:
-    """The edit of ``task_id`` the changes ask for, or None when one makes no sense for that task."""
+def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ...]]:
+    """A request naming no task, but part of one ("wipe ...", "vacuum ...") and an item that can take the
+    place of one of that task's items ("the bathroom sink" for "the kitchen counters"): that task, with the
+    item swapped in. The first such task in the order grounding found them; none when there is none."""
+    named = [i for i in g.items if i in domain.items]
+    for task_id in dict.fromkeys([*g.partial, *g.heads]):
+        swaps = [(old, new) for new in named if (old := _placeholder(new, task_id, domain))]
+        if swaps:
+            return [task_id], (*g.changes, *({"op": "swap", "old": o, "new": n} for o, n in swaps))
+    return [], g.changes
+
+
+def _placeholder(item: str, task_id: str, domain: Domain) -> str | None:
+    """The item of ``item``'s kind that ``task_id`` passes where a parameter takes only that kind, if one."""
+    kind = domain.items[item].kind
+    for step in domain.tasks[task_id].steps:
+        for param, arg in zip(domain.actions[step.action].params, step.args):
+            if param.type == "item" and arg != item and arg in domain.items and \
+                    tuple(param.kinds) == (kind,) and domain.items[arg].kind == kind:
+                return str(arg)
+    return None
+
+
+def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool = False) -> Edit | None:
+    """The edit of ``task_id`` the changes ask for, or None when one makes no sense for that task
+    (``lenient``: an item that may replace the task's own of its kind replaces it)."""
     present = _task_amounts(domain.tasks[task_id], domain)
     remove, add, swap, scale, counts = [], [], [], {}, {}
     for c in changes:
@@ -129,7 +162,10 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain) -> Edit | Non
                 scale[item] = 2.0
         elif op in ("add", "more") and item in domain.items:
             if op == "add" and not c.get("explicit") and _takes_the_place(item, task_id, domain):
-                return None  # "a tea with oat milk": instead of the milk it has, or as well?
+                if not lenient:
+                    return None  # "a tea with oat milk": instead of the milk it has, or as well?
+                swap.append((_placeholder(item, task_id, domain), item))
+                continue
             add.append(item)
             if c["count"] and c["count"] > 1:
                 counts[item] = c["count"]

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from ..grounding import decide, ground
+from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
+from ..grounding.words import FILLER
 from ..registry import Port
 from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
 DECIDES = ["clear", "modification", "infeasible", "ambiguous"]
+LOOSE = ["stray", "doubts", "unknown", "items", "changes", "quantities"]
 
 
 @leaf("ground_request", "action",
@@ -23,8 +25,9 @@ class GroundRequest(EngineBehaviour):
         session, domain = self.runtime.session, self.runtime.domain
         offered = self.read("offered")
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
-        grounding = ground(session.last_user_input, domain, offered=ids, previous=_previous_robot(session.history))
-        decision = decide(grounding, domain)
+        previous = _previous_robot(session.history)
+        grounding = ground(session.last_user_input, domain, offered=ids, previous=previous)
+        decision = decide(grounding, domain) or _answer(session.last_user_input, previous, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
                               "lenient": lenient.as_dict() if lenient else None})
@@ -36,6 +39,18 @@ class GroundRequest(EngineBehaviour):
 
 
 PREVIOUS_CHARS = 2000  # of the robot's previous message, read for the options it offered (~70 ms at most)
+
+
+def _answer(text: str, previous: str | None, domain) -> Decision | None:
+    """A plain "yes" to a robot message that named exactly one task ("Did you mean the X?"): that task."""
+    try:
+        from ..semantic.intent import read_intent, referent
+    except ImportError:  # pragma: no cover - the semantic extra is installed by ./setup.sh
+        return None
+    task = referent(text, previous, domain)
+    if isinstance(task, str) and read_intent(text).kind == "accept":
+        return Decision("clear", task)
+    return None
 
 
 def _previous_robot(history) -> str | None:
@@ -86,16 +101,44 @@ class CatalogueGuard(EngineBehaviour):
       "Succeed when catalogue grounding placed every word of the request (no stray words, unknown things, "
       "doubts or items outside the task): a decision made by a head or a model may then be acted on at once; "
       "fail otherwise, so the tree asks before it acts.",
+      params={"ignore": {"type": "array", "items": {"enum": LOOSE}, "uniqueItems": True,
+                         "description": "Kinds of loose ends that do not count (e.g. [stray, doubts]: only a "
+                                        "change or a thing the task lacks makes the guard fail)."}},
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "in", "The task about to be acted on (its items are accounted for).", "task")))
 class GroundingAccounts(EngineBehaviour):
     def run(self) -> Status:
+        loose = {kind: found for kind, found in self.loose_ends().items()
+                 if found and kind not in self.params.get("ignore", ())}
+        self.runtime.note(self, unplaced=loose)
+        return Status.FAILURE if loose else Status.SUCCESS
+
+    def loose_ends(self) -> dict[str, list[str]]:
+        """What grounding could not tie to the task, by kind (see ``LOOSE``)."""
         g = self.read("grounding") or {}
         task = self.read("task")
         task_id = task["id"] if isinstance(task, dict) else task
         steps = self.runtime.domain.tasks[task_id].steps if task_id in self.runtime.domain.tasks else ()
         used = {str(a) for step in steps for a in step.args}
-        loose = [*g.get("stray", []), *(u["text"] for u in g.get("unknown", [])), *g.get("doubts", []),
-                 *(i for i in g.get("items", []) if i not in used), *(str(c.get("op")) for c in g.get("changes", []))]
-        self.runtime.note(self, unplaced=loose)
-        return Status.FAILURE if loose else Status.SUCCESS
+        names = _name_words(self.runtime.domain.tasks[task_id]) if task_id in self.runtime.domain.tasks else set()
+        strays = [w for w in g.get("stray", []) if not _sounds_like_any(w, names)]
+        return {"stray": strays, "doubts": list(g.get("doubts", [])),
+                "unknown": [u["text"] for u in g.get("unknown", [])],
+                "items": [i for i in g.get("items", []) if i not in used],
+                "changes": [str(c.get("op")) for c in g.get("changes", [])],
+                "quantities": [q.get("text") or str(q.get("value")) for q in g.get("quantities", [])
+                               if not (q.get("of") == "task" and q.get("value") == 1)]}
+
+
+def _name_words(task) -> set[str]:
+    """The stemmed words of a task's names, and the grammatical fillers a misheard word may stand for."""
+    texts = [task.id.replace("_", " "), task.title, *task.aliases]
+    return {stem(t) for text in texts for t in tokenize(text) if t.isalpha()} | FILLER
+
+
+def _sounds_like_any(word: str, words: set[str]) -> bool:
+    """A speech-to-text slip of one of ``words`` ("stares" for "stairs", "plaice" for "please")."""
+    said = stem(word.lower())
+    key = sound(said)
+    return any(said == w or similarity(said, w) >= 0.8 or (len(said) >= 4 and len(key) >= 3 and key == sound(w))
+               for w in words)

@@ -20,7 +20,7 @@ from ..domain import Domain
 from ..llm.base import Backend, LLMError
 from .encoder import CachedEncoder, Encoder, default_encoder
 from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
-from .heads import DEFAULT_C, cross_fit, fit, folds
+from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds
 from .knowno import TaskModel, fit_beta, prototypes
 from .store import HeadSet, KnownoHead, NodeHead
 
@@ -93,13 +93,14 @@ def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
 
 
 def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: int = 0,
-              encoder: Encoder | None = None, own_prototypes: bool | None = None) -> FitReport:
+              encoder: Encoder | None = None, own_prototypes: bool | None = None,
+              exclude: set[str] = frozenset(), threshold_range: tuple[float, float] | None = None) -> FitReport:
     """Fit every head of ``tree``'s prompts on the calibration data of ``domains`` (one: the domain's own
     heads; several: a cross-domain prior, whose KNOWNO uses each domain's task texts only)."""
     from ..session import Session
 
     encoder = CachedEncoder(encoder or default_encoder())
-    data = samples(domains, encoder)
+    data = [s for s in samples(domains, encoder) if s.example.id not in exclude]
     own = len(domains) == 1  # a domain's own heads also see its labelled neighbours; the prior cannot
     for s in data:
         s.features = np.concatenate([s.scalars, s.near]) if own else s.scalars
@@ -117,7 +118,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
                 continue
             x = np.stack([s.features for s in rows])
             oof = cross_fit(x, y, "scalars", seed=seed)
-            heads.nodes[target.prompt] = _node_head(x, y, oof)
+            heads.nodes[target.prompt] = _node_head(x, y, oof, threshold_range or THRESHOLD_RANGE)
             report.oof[target.prompt] = {s.example.id: float(p) for s, p in zip(rows, oof)}
         else:
             fitted = _knowno(data, encoder, epsilon, seed, own if own_prototypes is None else own_prototypes)
@@ -126,9 +127,9 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
     return report
 
 
-def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray) -> NodeHead:
+def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray, bounds: tuple[float, float]) -> NodeHead:
     scored = list(zip(oof.tolist(), y.tolist()))
-    tau = min(THRESHOLD_RANGE[1], max(THRESHOLD_RANGE[0], stats.fit_threshold(scored)))
+    tau = min(bounds[1], max(bounds[0], stats.fit_threshold(scored)))
     area, interval = stats.auc(scored), stats.bootstrap_auc(scored)
     return NodeHead(fit(x, y, "scalars", DEFAULT_C), round(tau, 6), len(y),
                     None if area is None else round(area, 4),
@@ -218,3 +219,48 @@ def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own
                       set_size=round(sum(len(s) for s, _, _ in sets) / n, 4),
                       clear_set_size=round(sum(len(s) for s in clear) / max(1, len(clear)), 4),
                       help_rate=round(sum(len(s) > 1 for s, _, _ in sets) / n, 4))
+
+
+class _Refuse(NoLLM):
+    """Measuring the tree with heads only: the LLM is never asked (a call ends the turn as an error)."""
+
+    scorers = "auto"
+
+
+def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
+                  threshold_range: tuple[float, float] | None = None,
+                  encoder: Encoder | None = None) -> dict[str, Any]:
+    """The tree itself on the domain's calibration examples, each decided by heads fitted without its fold
+    (and without the LLM): the share whose reply has the example's category (and, for a clear request, runs
+    its task). Answers to a proposal are left out (their plan is not in the example)."""
+    from ..calibrate import load_examples as _load
+    from ..runtime import Message
+    from ..session import Session
+
+    encoder = CachedEncoder(encoder or default_encoder())
+    examples, _ = _load(domain)
+    usable = [e for e in examples if e.category and "user_agrees" not in e.labels]
+    cats = np.array([e.category for e in usable])
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(len(usable))
+    parts = [order[i::k] for i in range(k)]
+    embedded = encoder.embed([e.user for e in examples])
+    hits: dict[str, list[bool]] = {}
+    for part in parts:
+        held = {usable[i].id for i in part}
+        heads = fit_heads(tree, [domain], seed=seed, encoder=encoder, exclude=held,
+                          threshold_range=threshold_range).heads
+        keep = [j for j, e in enumerate(examples) if e.id not in held]
+        bank = (embedded[keep], [examples[j].category for j in keep])
+        for i in part:
+            example = usable[i]
+            with Session(tree, domain, _Refuse(), calibration=None, heads=heads) as session:
+                session.scorers._bank_cache = bank
+                session.history = [session.history[0], *(Message(r, t, 0.0) for r, t in example.history)]
+                reply = session.send(example.user)
+            right = reply.category == example.category and (example.category != "clear" or
+                                                            reply.task == example.task)
+            hits.setdefault(example.category, []).append(right)
+    every = [h for v in hits.values() for h in v]
+    return {"accuracy": round(sum(every) / max(1, len(every)), 4), "n": len(every),
+            "by_category": {c: f"{sum(v)}/{len(v)}" for c, v in sorted(hits.items())}}

@@ -64,3 +64,19 @@ def read_intent(text: str, names_something: bool = False) -> Intent:
         elif (opens_yes or accept >= 2) and not reject and not change and not names_something:
             kind = "accept"
     return Intent(kind, accept, reject, change, len(words))
+
+
+def referent(text: str, previous: str | None, domain) -> str | None | bool:
+    """What a message that only answers ("yes please", "that one") refers to: the one task the robot's
+    previous message (a question) named, or None (it names none, or several); False when the message says more than an
+    answer (it names something, or does not read as a plain yes or no)."""
+    from ..grounding import ground
+
+    g = ground(text, domain)
+    kind = read_intent(text).kind
+    if g.tasks or g.items or g.changes or g.quantities or g.heads or g.partial or kind not in ("accept", "reject"):
+        return False
+    if kind == "reject" or not previous or "?" not in previous:
+        return None  # a "yes" answers a question; after a statement it refers to nothing
+    named = {m.task for m in ground(previous, domain, offered=[]).tasks}
+    return next(iter(named)) if len(named) == 1 else None
