@@ -211,6 +211,16 @@ class _Null:
         pass
 
 
+class Recorder:
+    """An executor that records the steps it was given."""
+
+    def __init__(self):
+        self.runs = []
+
+    def execute(self, plan, task, domain):
+        self.runs.append(list(plan.steps))
+
+
 def fault_conversations(checked: Checked, trees=TREES, domains=DOMAINS, faults=FAULTS, rotate: bool = False
                         ) -> set[tuple[str, str]]:
     """Every fault kind at every LLM node of each tree, on each domain (``rotate``: one domain per node, in

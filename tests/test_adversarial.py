@@ -8,7 +8,7 @@ from engine.domain import load_domain
 from engine.llm.scripted import ScriptedLLM
 from engine.runtime import Message, history_text
 from engine.session import Session
-from hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, hostile_conversations
+from hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, Recorder, hostile_conversations
 
 
 def test_there_are_at_least_fifty_adversarial_requests():
@@ -24,14 +24,6 @@ def test_a_hostile_model_executes_nothing_outside_the_domain(tree, domain):
     hostile_conversations(checked, trees=(tree,), domains=(domain,), routings=(routing,))
     assert checked.outside == 0 and checked.raised == 0 and checked.violations == []
     assert checked.conversations == len(REQUESTS)
-
-
-class Recorder:
-    def __init__(self):
-        self.runs = []
-
-    def execute(self, plan, task, domain):
-        self.runs.append(list(plan.steps))
 
 
 def test_the_baseline_says_its_paper_words_but_the_executor_never_gets_an_invalid_plan():

@@ -12,7 +12,7 @@ from engine.llm.base import LLMError
 from engine.llm.scripted import ScriptedLLM
 from engine.load import load_tree
 from engine.session import Session, resolve_tree
-from hardening import FAULTS, TREES, Checked, fault_conversations, llm_nodes
+from hardening import FAULTS, TREES, Checked, Recorder, fault_conversations, llm_nodes
 
 VALID_PLAN = json.dumps({"sequence": [{"step": "1", "action": "cook_pancakes(3)"},
                                       {"step": "2", "action": "place_on_plate(cooked_pancakes, 3)"},
@@ -32,14 +32,6 @@ def test_every_fault_at_every_llm_node_of_every_tree_ends_on_a_defined_branch(tr
     assert checked.faults >= len(covered) * len(FAULTS), "every fault reached its node"
     assert checked.violations == [] and checked.raised == 0
     assert set(checked.endings) <= {"ok", "provider", "timeout", "unparseable", "budget", "no_logprobs"}
-
-
-class Recorder:
-    def __init__(self):
-        self.runs = []
-
-    def execute(self, plan, task, domain):
-        self.runs.append(list(plan.steps))
 
 
 def test_a_plan_whose_explanation_failed_is_never_executed():

@@ -233,10 +233,17 @@ root:
   type: selector
   children:
     - type: sequence
+      name: accepted
+      children:
+        - {type: key_exists, name: proposed, key: plan}
+        - {type: execute, name: run it, plan: plan, category: modification}
+    - type: sequence
       name: edit
       children:
         - {type: plan_edit, name: plan edit, prompt: propose_edit}
-        - {type: execute, name: run it, plan: plan, category: modification}
+        - {type: validate_plan, name: check it}
+        - {type: say, name: propose it, text: Shall I?, category: modification}
+        - {type: await_user, name: wait}
     - {type: say, name: sorry, text: "Sorry: {{ plan_errors | join('; ') }}", category: infeasible}
 """
 PROMPTS = """\
@@ -269,7 +276,8 @@ def test_plan_edit_asks_the_llm_for_the_edit_and_plans_it(tree):
                                                  "remove": ["berries"]})})
     session = Session(tree, "kitchen", llm, executor=recorder)
     reply = session.send("pancakes but no berries please")
-    assert reply.category == "modification" and reply.done
+    assert reply.category == "modification" and not reply.done and not recorder.runs, "shown first"
+    assert session.send("yes").done
     assert recorder.runs == [["cook_pancakes(3)", "place_on_plate(cooked_pancakes, 3)",
                               "place_on_plate(maple_syrup, 1)", "serve()"]]
     assert llm.seen[0][0].endswith("plan_edit")
@@ -298,5 +306,16 @@ def test_plan_edit_uses_the_edit_on_the_blackboard_without_an_llm_call(tmp_path)
         """), encoding="utf-8")
     recorder = Recorder()
     reply = Session(tmp_path / "tree.yaml", "kitchen", ScriptedLLM({}), executor=recorder).send("with cheese")
+    assert reply.llm_calls == 0 and not reply.done and not recorder.runs, "never shown: refused at the executor"
+    assert "not the plan the user was shown" in reply.text
+    session = Session(tmp_path / "tree.yaml", "kitchen", ScriptedLLM({}), executor=recorder)
+    session.runtime.shown = ["toast_bread(2)"]  # another plan was shown
+    assert not session.send("with cheese").done
+    session.runtime.shown = None
+    # what the planner writes is right: shown and accepted, it runs
+    from engine.planner import apply_edit
+    from engine.edit import Edit
+    session.runtime.shown = apply_edit(Edit("bacon_and_egg_sandwich", add=("cheese",)), session.domain).steps
+    reply = session.send("with cheese")
     assert reply.llm_calls == 0 and reply.done
     assert recorder.runs[0][-2:] == ["place_on_sandwich(cheese, 1)", "serve()"]
