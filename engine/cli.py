@@ -146,7 +146,10 @@ def cmd_check_plan(args: argparse.Namespace) -> int:
 
     domain = load_domain(args.domain)
     name = "<stdin>" if args.plan == "-" else args.plan
-    raw = sys.stdin.buffer.read(MAX_FILE_BYTES + 1) if args.plan == "-" else read_bytes(args.plan)
+    try:
+        raw = sys.stdin.buffer.read(MAX_FILE_BYTES + 1) if args.plan == "-" else read_bytes(args.plan)
+    except ConfigErrors as exc:  # the plan file itself: a FIFO, a device, missing, too big
+        raise EngineError(f"{name}: {exc.errors[0].message.replace('cannot read file', 'cannot read')}") from None
     if len(raw) > MAX_FILE_BYTES:
         raise EngineError(f"{name}: a plan is at most {MAX_FILE_BYTES:,} bytes")
     try:

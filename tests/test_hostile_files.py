@@ -47,7 +47,7 @@ def test_a_fifo_is_refused_never_waited_on(fifo):
     assert "cannot read file: it is a FIFO" in _only_error(fifo)  # no writer: reading it would block forever
     result = subprocess.run([sys.executable, "-m", "engine", "check-plan", str(fifo)], capture_output=True,
                             text=True, timeout=60)
-    assert result.returncode == 1 and "it is a FIFO" in result.stderr and "Traceback" not in result.stderr
+    assert result.returncode == 2 and "it is a FIFO" in result.stderr and "Traceback" not in result.stderr
 
 
 def test_the_size_limit_is_checked_reading_at_most_one_byte_more(tmp_path):
