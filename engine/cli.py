@@ -303,6 +303,8 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     from .domain import load_domain
     from .session import resolve_tree
 
+    if args.prior or args.heads_only:
+        return _fit_heads(args)
     domain = load_domain(args.domain)
     backend = _backend(args)
 
@@ -315,6 +317,33 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     print(result.text())
     out = Path(args.output) if args.output else calibration_path(domain.path, result.calibration.model)
     result.calibration.save(out)
+    print(f"wrote {out}")
+    print()
+    return _fit_heads(args)
+
+
+def _fit_heads(args: argparse.Namespace) -> int:
+    """``calibrate --heads-only`` (a domain's own heads) and ``--prior`` (the cross-domain prior)."""
+    from .domain import find_domains, load_domain
+    from .semantic.fit import fit_heads
+    from .semantic.store import PRIOR_PATH, heads_path
+    from .session import resolve_tree
+
+    tree = resolve_tree(args.tree)
+    if args.prior:
+        names = args.prior.split(",") if args.prior != "shipped" else \
+            sorted(n for n, found in find_domains().items() if found.source == "shipped")
+        domains = [load_domain(n) for n in names]
+        report = fit_heads(tree, domains, epsilon=args.epsilon, seed=args.seed)
+        out = Path(args.output) if args.output else PRIOR_PATH
+        command = f"bt-action calibrate --prior {args.prior} --tree {args.tree}"
+    else:
+        domain = load_domain(args.domain)
+        report = fit_heads(tree, [domain], epsilon=args.epsilon, seed=args.seed)
+        out = Path(args.output) if args.output and args.heads_only else heads_path(domain.path)
+        command = f"bt-action calibrate --domain {domain.name} --heads-only --tree {args.tree}"
+    print(report.text())
+    report.heads.save(out, command)
     print(f"wrote {out}")
     return 0
 
@@ -558,7 +587,8 @@ def parser() -> argparse.ArgumentParser:
                                    "target) and KNOWNO's conformal q-hat on one part, report coverage, set size, "
                                    "help rate, accuracy and AUC with a bootstrap interval on the held-out part, "
                                    "and write domains/D/calibrated/MODEL.yaml, which sessions of that model load.")
-    p.add_argument("--tree", default="bt_action", help="tree whose prompts to calibrate (default: bt_action)")
+    p.add_argument("--tree", default="bt_action",
+                   help="tree whose prompts to calibrate (default: bt_action; bt_action_plus shares its prompts)")
     p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
     _model_args(p)
     p.add_argument("--epsilon", type=float, default=0.15, help="KNOWNO miscoverage level (default 0.15)")
@@ -568,6 +598,12 @@ def parser() -> argparse.ArgumentParser:
                    help="fit each threshold for at most this false-yes rate instead of balanced accuracy")
     p.add_argument("--data", help="labelled examples file (default: the domain's calibration.yaml)")
     p.add_argument("-o", "--output", help="calibration file to write (default: domains/D/calibrated/MODEL.yaml)")
+    p.add_argument("--heads-only", action="store_true",
+                   help="fit only the domain's heads (sentence encoder + classifiers, no LLM; seconds) and write "
+                        "domains/D/calibrated/heads.yaml")
+    p.add_argument("--prior", metavar="DOMAINS",
+                   help="fit the cross-domain prior on these domains' data (comma-separated, or 'shipped'), "
+                        "used by domains without heads of their own")
     p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("eval", help="run the domain's cases on trees and report accuracy, errors and cost",

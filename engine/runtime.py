@@ -12,6 +12,7 @@ from .domain import Domain, Task
 from .llm.base import Gateway
 from .plan import Plan, check_plan
 from .prompts import PromptSet, render
+from .scoring import Scorers
 
 log = logging.getLogger("bt_action")
 
@@ -21,6 +22,15 @@ class Message:
     role: str  # "robot" or "user"
     content: str
     time: float
+
+
+@dataclass(frozen=True)
+class Conversation:
+    """What a node may know of the conversation."""
+
+    history: tuple[Message, ...]
+    user_input: str
+    previous_robot: str | None  # the robot's message just before the user's latest one
 
 
 @dataclass
@@ -148,25 +158,25 @@ class Runtime:
     def note(self, node: Any, **details: Any) -> None:
         self.turn.notes.append({"node": node.path, **details})
 
+    def conversation(self) -> Conversation:
+        """The conversation as nodes see it (history, the user's latest message, the robot's message before)."""
+        history = self.session.history
+        previous = history[-2].content if len(history) >= 2 and history[-1].role == "user" and \
+            history[-2].role == "robot" else None
+        return Conversation(tuple(history), self.session.last_user_input, previous)
+
+    @property
+    def scorers(self) -> Scorers:
+        """Which evidence decides each yes/no and KNOWNO node (LLM, heads, grounding)."""
+        return self.session.scorers
+
     def threshold(self, node: Any) -> tuple[float, str, bool]:
-        """A yes/no node's threshold, where it came from, and whether the model is informative on it.
+        """The LLM's threshold for a yes/no node, its source and whether the model is informative on it.
 
         A fixed ``threshold`` in the YAML wins; else the calibration fitted for this model; else 0.5.
         """
-        if node.params.get("threshold") is not None:
-            return float(node.params["threshold"]), "fixed", True
-        fit, status = self.session.calibration.node(node.params["prompt"])
-        if fit is None:
-            return 0.5, status, True
-        return fit.threshold, status, fit.informative
+        return self.scorers.llm_rule(node)
 
     def qhat(self, node: Any) -> tuple[float, str, int]:
-        """KNOWNO's q-hat (fixed, calibrated, or the uncalibrated default) and the option orders to average."""
-        from .conformal import UNCALIBRATED_QHAT
-
-        if node.params.get("qhat") is not None:
-            return float(node.params["qhat"]), "fixed", node.params.get("permutations", 1)
-        fit, status = self.session.calibration.qhat(node.params["prompt"])
-        if fit is None:
-            return UNCALIBRATED_QHAT, status, node.params.get("permutations", 1)
-        return fit.qhat, status, node.params.get("permutations", fit.permutations)
+        """KNOWNO's q-hat for the LLM (fixed, calibrated, or the uncalibrated default) and the option orders."""
+        return self.scorers.llm_qhat(node)

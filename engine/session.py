@@ -26,6 +26,7 @@ from .load import load_tree
 from .registry import NodeRegistry, default_registry
 from .resources import DEFAULT_DOMAIN, trees_dir
 from .runtime import LogExecutor, Message, Runtime, Turn
+from .scoring import Scorers
 from .spec import TreeSpec
 
 ERROR_REPLY = {
@@ -131,13 +132,18 @@ class Session:
             "timeout" error (the robot says it is too slow).
         calibration: a ``Calibration`` or its file; by default the domain's file for the model in use
             (``domains/<d>/calibrated/<model>.yaml``). What is missing or stale is in ``warnings``.
+        scorers: ``auto`` (heads fitted on the domain's data, or the cross-domain prior, decide where they
+            carry more signal than the LLM) or ``llm`` (the LLM decides every node, as in the paper); by
+            default the backend's own choice (test doubles that script every node say ``llm``).
+        heads: a ``HeadSet`` to decide with instead of the domain's (calibration's out-of-fold runs).
     """
 
     def __init__(self, tree: str | Path | TreeSpec = "bt_action_plus", domain: str | Path | Domain = DEFAULT_DOMAIN,
                  llm: Backend | str | None = None, *, api_base: str | None = None, api_key: str | None = None,
                  turn_timeout: float | None = 300.0, executor: Any = None,
                  transcript: str | Path | None = None, budget: int = 12, registry: NodeRegistry | None = None,
-                 calibration: Calibration | str | Path | None = None, max_ticks: int = 25):
+                 calibration: Calibration | str | Path | None = None, max_ticks: int = 25,
+                 scorers: str | None = None, heads: Any = None):
         self.registry = registry or default_registry()
         self.tree_spec = tree if isinstance(tree, TreeSpec) else load_tree(resolve_tree(tree), self.registry)
         self.domain = domain if isinstance(domain, Domain) else load_domain(domain)
@@ -149,6 +155,7 @@ class Session:
         self.gateway = Gateway(llm, budget=budget, turn_seconds=turn_timeout)
         self.executor = executor or LogExecutor()
         self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
+        self.scorers = Scorers(self.domain, self.calibration, scorers or getattr(llm, "scorers", "auto"), heads)
         self.max_ticks = max_ticks
         self.history: list[Message] = []
         self.transcript = Transcript(Path(transcript) if transcript else None)
@@ -188,8 +195,9 @@ class Session:
 
     @property
     def warnings(self) -> list[str]:
-        """What the calibration for this model lacks (missing, stale, uninformative nodes)."""
-        return self.calibration.warnings
+        """What the calibration for this model lacks (missing, stale, uninformative nodes) and what the heads
+        decide on."""
+        return [*self.calibration.warnings, *self.scorers.warnings]
 
     def set_value(self, key: str, value: Any) -> None:
         """Set a blackboard key of this session (calibration and tests set up a situation this way)."""

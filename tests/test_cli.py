@@ -71,7 +71,8 @@ def test_every_shipped_yaml_starts_with_a_schema_modeline():
     from pathlib import Path
 
     files = [*Path("trees").rglob("*.yaml"), *Path("domains").rglob("*.yaml")]
-    files = [f for f in files if "calibrated" not in f.parts]  # written by `bt-action calibrate`, not by hand
+    # written by `bt-action calibrate` (a domain's fits, and `--prior`'s cross-domain heads), not by hand
+    files = [f for f in files if "calibrated" not in f.parts and f.name != "prior-heads.yaml"]
     assert files
     for path in files:
         first = path.read_text(encoding="utf-8").splitlines()[0]

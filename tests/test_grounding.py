@@ -73,6 +73,9 @@ MODIFICATIONS = [
     ("the quesadilla with mushrooms added", ("modification", QUE, {"add": ["mushrooms"]})),
     ("add cheese to the bacon and egg sandwich", ("modification", BAE, {"add": ["cheese"]})),
     ("pancakes plus bacon", ("modification", PAN, {"add": ["bacon"]})),
+    # both tasks, one after the other (the calibration data's convention: a combination is a modification)
+    ("pancakes and a full english", ("modification", PAN, {"then": [FEB]})),
+    ("the bruschetta and then pancakes", ("modification", BRU, {"then": [PAN]})),
     ("bacon and egg sandwich with tomatoes on top", ("modification", BAE, {"add": ["tomatoes"]})),
     ("bacon egg and cheese sandwich", ("modification", BAE, {"add": ["cheese"]})),
     ("swap the bacon for sausage in the bacon and egg sandwich",
@@ -151,7 +154,6 @@ ABSTAIN = [
     ("whatever you think is best", None), ("I'd like something", None), ("anything with eggs", None),
     ("asdf qwer", None), ("uh the um", None), ("blorp zing", None), ("the the the", None),
     ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
-    ("pancakes and a full english", None),
     ("a vegan bacon and egg sandwich", None),
     ("plain pancakes", None), ("pancakes, just syrup", None), ("the full english but only the eggs", None), ("make me toast", None), ("some bacon", None),
     ("vegetable stir fry with rice, no mushrooms", None),  # nothing to leave out: the LLM judges it

@@ -75,6 +75,8 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         edit = _edit(tasks[0], g.changes, domain, lenient)
         if edit is None:
             return None
+        if lenient and not _accounts_for_items(edit, g, domain):
+            return None  # a best reading that leaves a named item out is no reading
         if edit.is_empty:
             return Decision("clear", tasks[0])
         bound = _edit_over_bounds(edit, domain, {c["item"]: c["text"] for c in g.changes if "text" in c})
@@ -119,16 +121,27 @@ def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
     return amounts
 
 
+def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
+    """Whether every item the message names is in the edited task (its own, or added or swapped in)."""
+    present = set(_task_amounts(domain.tasks[edit.base_task], domain)) | edit.items()
+    for task_id in edit.then:
+        present |= set(_task_amounts(domain.tasks[task_id], domain))
+    return all(item in present for item in g.items)
+
+
 def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ...]]:
-    """A request naming no task, but part of one ("wipe ...", "vacuum ...") and an item that can take the
-    place of one of that task's items ("the bathroom sink" for "the kitchen counters"): that task, with the
-    item swapped in. The first such task in the order grounding found them; none when there is none."""
+    """A request naming no task, but part of one (its verb, say) and an item that can take the place of one
+    of that task's items (another surface for the one the task wipes): that task, with the item swapped in. The first such task in the order grounding found them; none when there is none."""
     named = [i for i in g.items if i in domain.items]
+    fits = {}
     for task_id in dict.fromkeys([*g.partial, *g.heads]):
         swaps = [(old, new) for new in named if (old := _placeholder(new, task_id, domain))]
         if swaps:
-            return [task_id], (*g.changes, *({"op": "swap", "old": o, "new": n} for o, n in swaps))
-    return [], g.changes
+            fits[task_id] = swaps
+    if len(fits) != 1:  # none, or several tasks it could be: no reading
+        return [], g.changes
+    task_id, swaps = next(iter(fits.items()))
+    return [task_id], (*g.changes, *({"op": "swap", "old": o, "new": n} for o, n in swaps))
 
 
 def _placeholder(item: str, task_id: str, domain: Domain) -> str | None:

@@ -108,6 +108,9 @@ class CatalogueGuard(EngineBehaviour):
              Port("task", "in", "The task about to be acted on (its items are accounted for).", "task")))
 class GroundingAccounts(EngineBehaviour):
     def run(self) -> Status:
+        if self.runtime.scorers.mode == "llm":  # the model decides every node (the paper's way, the oracle)
+            self.runtime.note(self, unplaced={}, trusted="the model decides (scorers: llm)")
+            return Status.SUCCESS
         loose = {kind: found for kind, found in self.loose_ends().items()
                  if found and kind not in self.params.get("ignore", ())}
         self.runtime.note(self, unplaced=loose)

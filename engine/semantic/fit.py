@@ -26,7 +26,7 @@ from .store import HeadSet, KnownoHead, NodeHead
 
 HELD_OUT = 0.4
 # Heads are class-balanced, so 0.5 is their natural threshold; a fitted one far from it follows a handful of
-# out-of-fold scores (measured: 0.14 for `ambiguity` on the kitchen, which made most requests ambiguous).
+# out-of-fold scores (measured: 0.14 for `ambiguity` on one shipped domain, which made most requests ambiguous).
 THRESHOLD_RANGE = (0.3, 0.7)  # share of the out-of-fold scores kept apart to report KNOWNO's coverage
 
 

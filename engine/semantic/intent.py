@@ -1,8 +1,8 @@
 """Reply intent: what an answer to a proposal or an offer says (accept, reject, accept with a change).
 
 Only grammatical and conversational words live here (no domain words): "yes please", "sure, go ahead",
-"yep" accept; "no", "nah, forget it" reject; "yes, but without the berries" accepts with a change, which
-is not an acceptance of the plan as proposed.
+"yep" accept; "no", "nah, forget it" reject; "yes, but without the X" accepts with a change, which is not
+an acceptance of the plan as proposed.
 """
 
 from __future__ import annotations

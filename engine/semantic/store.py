@@ -1,5 +1,5 @@
 """The heads file: a domain's fitted heads (``domains/<d>/calibrated/heads.yaml``) or the cross-domain prior
-shipped with the engine (``engine/semantic/prior.yaml``). Plain YAML numbers; checked when loaded.
+shipped beside the domains (``domains/prior-heads.yaml``). Plain YAML numbers; checked when loaded.
 
 Heads do not depend on the LLM, so one file serves every model; the per-model calibration file records
 which scorer decides each node for that model.
@@ -14,12 +14,13 @@ from typing import Any
 
 import yaml
 
+from ..resources import domains_dir
 from .features import NEIGHBOURS, SCALARS, feature_names
 from .heads import Head
 from .knowno import TaskModel
 
 HEADS_FILE = "heads.yaml"
-PRIOR_PATH = Path(__file__).with_name("prior.yaml")
+PRIOR_PATH = domains_dir() / "prior-heads.yaml"
 
 
 @dataclass
