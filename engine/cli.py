@@ -193,7 +193,7 @@ def _session(args: argparse.Namespace, transcript: str | None):
     from .session import Session
 
     return Session(args.tree, args.domain, _backend(args), transcript=transcript, budget=args.budget,
-                   turn_timeout=args.turn_timeout)
+                   turn_timeout=args.turn_timeout, scorers=args.scorers)
 
 
 def _default_transcript(args: argparse.Namespace) -> str | None:
@@ -367,7 +367,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         backend = _eval_backend(args, tree, domain)
         with _Progress(f"{tree.name}", len(cases)) as progress:
             result = evaluate(tree, domain, backend, cases, jobs=args.jobs, progress=progress.advance,
-                              budget=args.budget, turn_timeout=args.turn_timeout)
+                              budget=args.budget, turn_timeout=args.turn_timeout, scorers=args.scorers)
         results.append(result)
         if hasattr(backend, "unlabelled"):
             oracle_notes += [f"{tree.name}: {case}: node {node} has no label for {text!r}"
@@ -496,6 +496,12 @@ def _turn_timeout_arg(p: argparse.ArgumentParser) -> None:
                    help="seconds of LLM calls one turn may take; past it the robot says it is too slow (default 300)")
 
 
+def _scorers_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scorers", choices=["auto", "llm"],
+                   help="who decides the yes/no and KNOWNO nodes: auto (the fitted heads or the LLM, whichever "
+                        "calibration found stronger; the default) or llm (the LLM alone, as in the paper)")
+
+
 def _conversation_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tree", default="bt_action_plus",
                    help="tree file or shipped tree name: bt_action_plus (default), bt_action (the paper's), baseline")
@@ -503,6 +509,7 @@ def _conversation_args(p: argparse.ArgumentParser) -> None:
     _model_args(p)
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
     _turn_timeout_arg(p)
+    _scorers_arg(p)
     p.add_argument("--trace", action="store_true", help="show each decision, its probability and the LLM cost")
     p.add_argument("--transcript", help="JSONL transcript file (default: transcripts/DATE-TREE.jsonl)")
     p.add_argument("--no-transcript", action="store_true", help="write no transcript")
@@ -621,6 +628,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=1, help="cases run at once (remote providers; default 1)")
     p.add_argument("--budget", type=int, default=12, help="most LLM calls per turn (default 12)")
     _turn_timeout_arg(p)
+    _scorers_arg(p)
     p.add_argument("-o", "--output", help="report folder (default: reports/DOMAIN)")
     p.add_argument("--min-accuracy", type=float, help="exit 1 when a tree's case accuracy is below this (0..1)")
     p.add_argument("--noise-sweep", action="store_true", help="also sweep oracle noise p = 0..0.3")

@@ -175,11 +175,15 @@ class Scorers:
         return Evidence(1.0 if intent.kind == "accept" else 0.0, 0.5, "intent",
                         f"the reply reads as {intent.kind}", True)
 
-    # -- text ------------------------------------------------------------------------------------
+    # -- what the model writes ------------------------------------------------------------------------------------
 
-    def text_usable(self, prompt: str) -> tuple[bool, str]:
-        """Whether the model writes this prompt's text well enough to say it (its calibration measured
-        that); a model never measured is trusted, and its text still passes the guard."""
+    def model_writes(self, prompt: str) -> tuple[bool, str]:
+        """Whether what the model writes for this prompt (a text to say, an edit or a plan as JSON) is worth
+        asking for: no where its calibration found its texts unusable, or found it carrying signal on fewer
+        than half of its checks; a model never measured is trusted (its text still passes the guard, its
+        plans the checker). In ``llm`` mode the model is always asked."""
+        if self.mode == "llm":
+            return True, "the model decides (scorers: llm)"
         calibration = self.calibration.calibration
         fit = calibration.texts.get(prompt) if calibration else None
         if fit is not None:

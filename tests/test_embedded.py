@@ -21,7 +21,7 @@ def test_one_turn_on_the_embedded_model(tmp_path):
     from engine.session import Session
 
     transcript = tmp_path / "t.jsonl"
-    with Session("bt_action", "kitchen", "embedded/smollm2", transcript=transcript) as session:
+    with Session("bt_action", "kitchen", "embedded/smollm2", transcript=transcript, scorers="llm") as session:
         reply = session.send("I want the bacon and egg sandwich")
     assert reply.error is None, reply.error
     assert reply.text and reply.category in {"clear", "ambiguous", "modification", "infeasible", "fallback"}

@@ -28,6 +28,9 @@ class PlanEdit(EngineBehaviour):
         domain = self.runtime.domain
         value = self.read("edit")
         if value is None and "prompt" in self.params:
+            usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
+            if not usable:
+                return self._fail(f"the model is not asked for the edit: {why}")
             try:
                 value = self.runtime.llm.json(self.path, self.runtime.messages(self, self.params["prompt"]),
                                               edit_schema(domain))

@@ -138,7 +138,7 @@ class LLMChoice(EngineBehaviour):
 class LLMText(EngineBehaviour):
     def run(self) -> Status:
         fallback = self.params.get("fallback")
-        usable, why = self.runtime.scorers.text_usable(self.params["prompt"])
+        usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
         if fallback and not usable:
             return self._fallback(why)
         messages = self.runtime.messages(self, self.params["prompt"])
@@ -176,6 +176,10 @@ class LLMJson(EngineBehaviour):
         domain = self.runtime.domain
         schema = plan_schema(domain) if self.params["schema"] == "plan" else edit_schema(domain)
         errors = self.read("feedback") or []
+        usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
+        if not usable:
+            self.runtime.note(self, skipped=why)
+            return Status.FAILURE
         messages = self.runtime.messages(self, self.params["prompt"], {"errors": errors})
         try:
             value = self.runtime.llm.json(self.path, messages, schema)
