@@ -69,17 +69,21 @@ class Edit:
 
     def describe(self) -> str:
         """In words, for explanations and traces: ``<task> without X, with Y instead of Z``."""
+
+        def words(name: str) -> str:
+            return name.replace("_", " ")
+
         parts = []
         if self.remove:
-            parts.append("without " + ", ".join(self.remove))
+            parts.append("without " + ", ".join(map(words, self.remove)))
         for old, new in self.swap:
-            parts.append(f"with {new} instead of {old}")
+            parts.append(f"with {words(new)} instead of {words(old)}")
         if self.add:
-            parts.append("with added " + ", ".join(self.add))
+            parts.append("with added " + ", ".join(map(words, self.add)))
         for item, factor in self.scale.items():
-            what = "everything" if item == ALL else item
+            what = "everything" if item == ALL else words(item)
             parts.append(f"{'double' if factor == 2 else f'x{factor:g}'} {what}")
         for item, count in self.set.items():
-            parts.append(f"{count} {item}")
-        parts += [f"and then {task}".replace("_", " ") for task in self.then]
-        return self.base_task.replace("_", " ") + (" " + ", ".join(parts) if parts else "")
+            parts.append(f"{count} {words(item)}")
+        parts += [f"and then {words(task)}" for task in self.then]
+        return words(self.base_task) + (" " + ", ".join(parts) if parts else "")

@@ -278,7 +278,7 @@ subtrees:
           edit.swap %} with {{ s.new | replace("_", " ") }} instead of {{ s.old | replace("_", " ") }}{% endfor
           %}{% endif %}{% if edit.add is defined %} with {{ edit.add | join(" and ") | replace("_", " ") }} added{%
           endif %}{% if edit.scale is defined %}{% for item, factor in edit.scale.items() %}, {{ "double" if
-          factor == 2 else "half" if factor == 0.5 else factor ~ " times" }} {{ "everything" if item == "*" else
+          factor == 2 else "half" if factor == 0.5 else "%g" | format(factor) ~ " times" }} {{ "everything" if item == "*" else
           item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.set is defined %}{% for item, n in
           edit.set.items() %}, {{ n }} {{ item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.then is
           defined %}{% for t in edit.then %}, and then the {{ (domain.tasks | selectattr("id", "equalto", t) |
