@@ -17,17 +17,20 @@ import numpy as np
 
 from ..domain import Domain, Task
 from ..grounding import decide, ground, lexicon, stem, tokenize
-from ..grounding.words import AUX_QUESTION, FILLER, GLUE, VAGUE, WH
+from ..grounding.words import AUX_QUESTION, FILLER, GLUE, TALK, VAGUE, WH
 from .encoder import Encoder
 from .intent import read_intent
 
 DECISIONS = ("clear", "modification", "infeasible", "ambiguous")
+# Words of conversation rather than of a request (greetings, thanks, apologies): domain-free grammar.
+SOCIAL = {"thanks", "thank", "hello", "hi", "hey", "sorry", "bye", "goodbye", "cheers", "morning", "evening",
+          "night", "how", "doing", "nice", "meet", "like", "love", "time", "built", "made", "name", "who"}
 NEIGHBOURS = ("near_clear", "near_ambiguous", "near_modification", "near_infeasible", "near_fallback")
 SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", "task_heads", "task_partial",
            "items_named", "changes", "quantities", "unknown", "stray", "doubts", "option", "offered",
            *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
            "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
-           "accept_share", "items_outside_task")
+           "accept_share", "items_outside_task", "talk", "social", "about_you")
 
 
 def task_text(task: Task) -> str:
@@ -96,7 +99,9 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             *(float(decision is not None and decision.category == d) for d in DECISIONS), float(decision is None),
             float(question), count(sum(t in VAGUE for t in words)),
             (sum(c in texts.catalogue for c in content) / len(content)) if content else 0.0,
-            math.log1p(len(words)) / 3, *intent.features(), count(len(outside))]
+            math.log1p(len(words)) / 3, *intent.features(), count(len(outside)),
+            count(sum(t in TALK for t in words)), count(sum(t in SOCIAL for t in words)),
+            count(sum(t in ("you", "your", "yourself") for t in words))]
 
 
 def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> np.ndarray:

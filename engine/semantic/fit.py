@@ -229,7 +229,7 @@ class _Refuse(NoLLM):
 
 def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
                   threshold_range: tuple[float, float] | None = None,
-                  encoder: Encoder | None = None) -> dict[str, Any]:
+                  encoder: Encoder | None = None, misses: list | None = None) -> dict[str, Any]:
     """The tree itself on the domain's calibration examples, each decided by heads fitted without its fold
     (and without the LLM): the share whose reply has the example's category (and, for a clear request, runs
     its task). Answers to a proposal are left out (their plan is not in the example)."""
@@ -261,6 +261,8 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
             right = reply.category == example.category and (example.category != "clear" or
                                                             reply.task == example.task)
             hits.setdefault(example.category, []).append(right)
+            if not right and misses is not None:
+                misses.append((example.id, example.user, example.category, reply.category, reply.text[:90]))
     every = [h for v in hits.values() for h in v]
     return {"accuracy": round(sum(every) / max(1, len(every)), 4), "n": len(every),
             "by_category": {c: f"{sum(v)}/{len(v)}" for c, v in sorted(hits.items())}}
