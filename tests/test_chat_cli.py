@@ -53,7 +53,8 @@ def test_run_plays_a_script_and_saves_replies(tmp_path):
     assert result.returncode == 0, result.stderr
     replies = json.loads(out.read_text())
     assert [r["user"] for r in replies] == TURNS.splitlines()
-    assert all(r["llm_calls"] >= 1 and r["trace"] for r in replies)
+    assert replies[0]["llm_calls"] >= 1, "the follow-up question is written by the (replayed) model"
+    assert all(r["trace"] for r in replies)
 
 
 def test_chat_in_a_pseudo_terminal_greets_answers_and_exits():
