@@ -46,6 +46,7 @@ def untrusted_calibration(domain: str) -> Calibration:
 
 
 def latency(turns: int) -> None:
+    import engine.grounding.parse as parse
     import engine.semantic.encoder as encoder_module
 
     started = time.perf_counter()
@@ -56,6 +57,8 @@ def latency(turns: int) -> None:
     seconds = []
     with Session("bt_action_plus", "kitchen", Untrusted(), calibration=untrusted_calibration("kitchen")) as s:
         for i in range(turns):
+            parse._GROUNDED.clear()  # every turn cold: no message grounded before (a repeat would be cached)
+            s.scorers._cache.clear()
             reply = s.send(texts[i % len(texts)])
             assert reply.llm_calls == 0, reply.error
             seconds.append(reply.wall_seconds)

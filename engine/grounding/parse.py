@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import weakref
+from collections import OrderedDict
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -87,9 +89,29 @@ class _Parse:
         return out
 
 
+_GROUNDED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> recent (inputs -> Grounding)
+_REMEMBERED = 256
+
+
 def ground(text: str, domain: Domain, offered: list[str] | None = None, previous: str | None = None) -> Grounding:
     """Parse ``text`` against ``domain``. ``offered``: task ids the robot just offered, in order (else they
-    are read from ``previous``, the robot's previous message, when it names two or more tasks)."""
+    are read from ``previous``, the robot's previous message, when it names two or more tasks).
+
+    A pure function of its inputs, so the last few hundred results per domain are remembered (one turn
+    grounds the same message for the guards, the heads' features and the reply intent)."""
+    recent = _GROUNDED.setdefault(domain, OrderedDict())
+    key = (text, None if offered is None else tuple(offered), previous)
+    if key in recent:
+        recent.move_to_end(key)
+        return recent[key]
+    result = _ground(text, domain, offered, previous)
+    recent[key] = result
+    if len(recent) > _REMEMBERED:
+        recent.popitem(last=False)
+    return result
+
+
+def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str | None) -> Grounding:
     lex = lexicon(domain)
     toks = tokenize(text)
     stems = [stem(t) for t in toks]
