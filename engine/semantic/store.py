@@ -125,7 +125,8 @@ class HeadSet:
                         {str(k): NodeHead.from_dict(v) for k, v in (data.get("nodes") or {}).items()},
                         {str(k): KnownoHead.from_dict(v) for k, v in (data.get("knowno") or {}).items()},
                         int(data.get("seed", 0)), path)
-        except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError) as exc:
+        except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError,
+                AttributeError) as exc:
             raise ValueError(f"{path}: invalid heads file ({type(exc).__name__}: {exc})") from exc
         heads_inputs = [n.head for n in heads.nodes.values()] + [k.model.none for k in heads.knowno.values()]
         if any(len(h.coef) != len(features) for h in heads_inputs):
