@@ -15,9 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from . import conformal, stats
-from .calibration import DATA_FILE, Calibration, KnownoFit, NodeFit, data_hash, prompt_fingerprint
+from .calibration import DATA_FILE, Calibration, KnownoFit, NodeFit, check_examples, data_hash, prompt_fingerprint
 from .domain import Domain
-from .errors import ConfigErrors, did_you_mean
+from .errors import ConfigErrors
 from .llm.base import Backend
 from .nodes.llm import categories, expected_answer
 from .nodes.planning import option_runs, preselect, task_dict
@@ -56,21 +56,6 @@ def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Exampl
                         raw.get("category"), raw.get("task"), dict(raw.get("labels", {})))
                 for raw in doc.data["examples"]]
     return examples, path
-
-
-def check_examples(doc, domain: Domain) -> list:
-    """Unique ids and known task ids in schema-valid calibration data."""
-    errors, seen = [], set()
-    for index, raw in enumerate(doc.data["examples"]):
-        if raw["id"] in seen:
-            errors.append(doc.error(f"/examples/{index}/id", f"duplicate example id '{raw['id']}'",
-                                    "make ids unique"))
-        seen.add(raw["id"])
-        task = raw.get("task")
-        if task is not None and task not in domain.tasks:
-            errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
-                                    did_you_mean(task, domain.tasks)))
-    return errors
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from typing import Any
 
 import yaml
 
+from .errors import ConfigError, did_you_mean
 from .prompts import PromptSet
 
 CALIBRATED_DIR = "calibrated"
@@ -225,3 +226,18 @@ def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
         attached.warnings.append(f"model {calibration.model} carries no signal on: {', '.join(uninformative)} "
                                  f"(AUC interval includes 0.5); see each node's `when_uninformative`")
     return attached
+
+
+def check_examples(doc: Any, domain: Any) -> list[ConfigError]:
+    """Unique ids, and task ids the ``engine.domain.Domain`` knows, in schema-valid calibration data."""
+    errors, seen = [], set()
+    for index, raw in enumerate(doc.data["examples"]):
+        if raw["id"] in seen:
+            errors.append(doc.error(f"/examples/{index}/id", f"duplicate example id '{raw['id']}'",
+                                    "make ids unique"))
+        seen.add(raw["id"])
+        task = raw.get("task")
+        if task is not None and task not in domain.tasks:
+            errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
+                                    did_you_mean(task, domain.tasks)))
+    return errors

@@ -29,7 +29,7 @@ _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _INT = re.compile(r"[+-]?\d+")
 _DECIMAL = re.compile(r"[+-]?(\d+\.\d*|\.\d+)")
 _CALL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*\((.*)\)\s*", re.DOTALL)
-_PLACEHOLDER = re.compile(r"\$\{([a-z][a-z0-9_]*)\}")
+PLACEHOLDER = re.compile(r"\$\{([a-z][a-z0-9_]*)\}")  # `${param}` in an item name such as `${drink}_cup`
 _PARAM_REF = re.compile(r"\$([a-z][a-z0-9_]*)")
 
 Arg = int | float | str
@@ -188,7 +188,7 @@ def resolve_item_ref(key: str, values: Mapping[str, Arg]) -> str:
     """An effect key (``water``, ``$item``, ``${flavour}_tea``) with parameter values substituted."""
     if key.startswith("$") and not key.startswith("${"):
         return str(values[key[1:]])
-    return _PLACEHOLDER.sub(lambda m: str(values[m.group(1)]), key)
+    return PLACEHOLDER.sub(lambda m: str(values[m.group(1)]), key)
 
 
 @dataclass(frozen=True)
@@ -336,12 +336,12 @@ def _check_arg(action: str, param: Param, arg: Arg, items: Mapping[str, Item]) -
         hint = f"did you mean '{named}'?" if named else did_you_mean(arg, items)
         return Problem(f"unknown item {arg!r}", hint)
     if param.one_of and arg not in param.one_of:
-        return Problem(f"{where} must be one of {_or(param.one_of)}, got {arg!r}",
+        return Problem(f"{where} must be one of {or_list(param.one_of)}, got {arg!r}",
                        _close(arg, param.one_of))
     kind = items[arg].kind
     if param.kinds and kind is not None and kind not in param.kinds:
         allowed = [i.name for i in items.values() if i.kind in param.kinds]
-        return Problem(f"{where} must be an item of kind {_or(param.kinds)}, got {arg!r} ({kind})",
+        return Problem(f"{where} must be an item of kind {or_list(param.kinds)}, got {arg!r} ({kind})",
                        _close(arg, allowed))
     return None
 
@@ -357,7 +357,8 @@ def _close(word: str, choices: Iterable[str]) -> str:
     return hint if hint.startswith("did you mean") else ""
 
 
-def _or(words: Iterable[str]) -> str:
+def or_list(words: Iterable[str]) -> str:
+    """``a, b or c``: the words as a choice in a message."""
     words = list(words)
     return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
 
@@ -559,7 +560,8 @@ def _claim_words(doc: Document, pointer: str, words: Any, claimant: str, owners:
     return errors
 
 
-def _allowed_items(param: Param, items: Mapping[str, Item]) -> list[str]:
+def allowed_items(param: Param, items: Mapping[str, Item]) -> list[str]:
+    """The items an item parameter accepts: its ``one_of`` list, else the items of its ``kinds``, else every item."""
     if param.one_of:
         return [name for name in param.one_of if name in items]
     if param.kinds:
@@ -631,7 +633,7 @@ def _check_param(doc: Document, where: str, raw: dict, param: Param, items: dict
 def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: dict[str, Param],
                   opaque: set[str], items: dict[str, Item]) -> list[ConfigError]:
     errors = []
-    refs = [key[1:]] if key.startswith("$") and not key.startswith("${") else _PLACEHOLDER.findall(key)
+    refs = [key[1:]] if key.startswith("$") and not key.startswith("${") else PLACEHOLDER.findall(key)
     bad = False
     for ref in refs:
         if ref in opaque:
@@ -649,7 +651,7 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
         if key not in items:
             errors.append(doc.error(where, f"unknown item {key!r}", did_you_mean(key, items), key=True))
     elif not bad and "${" in key:
-        choices = [_allowed_items(params[ref], items) for ref in refs]
+        choices = [allowed_items(params[ref], items) for ref in refs]
         for combo in itertools.product(*choices):
             values = dict(zip(refs, combo))
             name = resolve_item_ref(key, values)
@@ -716,8 +718,8 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
                 errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
         if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:
             errors.append(doc.error(f"{base}/steps/{len(steps) - 1}",
-                                    f"a task must end with {_or(end_with)}, not {last!r}",
-                                    "add a final step calling " + _or(end_with)))
+                                    f"a task must end with {or_list(end_with)}, not {last!r}",
+                                    "add a final step calling " + or_list(end_with)))
         if clean:
             errors += simulate.errors(doc, base, steps)
     return errors

@@ -164,5 +164,5 @@ def _check_against_domain(doc: source.Document, kind: str) -> list[ConfigError]:
     if kind == "cases":
         from .cases import check_cases
         return check_cases(doc, domain)
-    from .calibrate import check_examples
+    from .calibration import check_examples
     return check_examples(doc, domain)

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from .domain import Action, Arg, Domain, Task, _allowed_items, parse_call, resolve_item_ref
+from .domain import Action, Arg, Domain, Task, allowed_items, parse_call, resolve_item_ref
 from .edit import ALL, Edit
 from .errors import EngineError, did_you_mean
 from .plan import Plan, check_plan
@@ -151,7 +151,7 @@ class Planner:
 
     def _placers_of(self, item: str) -> list[Action]:
         return [a for a in self.placers
-                if item in _allowed_items(a.params[_placing(a)[0]], self.domain.items)]
+                if item in allowed_items(a.params[_placing(a)[0]], self.domain.items)]
 
     # -- edits ------------------------------------------------------------------------------------
 
@@ -194,7 +194,7 @@ class Planner:
         """``args`` with each item named in ``mapping`` replaced where the parameter takes the new one."""
         params = self.domain.actions[name].params
         return tuple(mapping[a] if isinstance(a, str) and a in mapping
-                     and mapping[a] in _allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
+                     and mapping[a] in allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
 
     def swap(self, steps: list[Step], old: str, new: str) -> list[Step]:
         if not self.mentions(steps, old):
@@ -270,7 +270,7 @@ class Planner:
         used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
         if used is not None and len(used) == len(action.params):
             return used
-        return [p.min if p.type == "number" else next(iter(_allowed_items(p, self.domain.items)), p.name)
+        return [p.min if p.type == "number" else next(iter(allowed_items(p, self.domain.items)), p.name)
                 for p in action.params]
 
     def set(self, steps: list[Step], item: str, count: int) -> list[Step]:
@@ -393,7 +393,7 @@ class Planner:
         for action, values in makers(item, self.domain.actions, self.domain.items):
             args: list[Arg] = []
             for param in action.params:
-                choices = _allowed_items(param, self.domain.items) if param.type == "item" else [param.min]
+                choices = allowed_items(param, self.domain.items) if param.type == "item" else [param.min]
                 if param.name in values:
                     args.append(values[param.name])
                 elif len(choices) == 1:

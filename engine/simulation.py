@@ -19,7 +19,7 @@ import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from .domain import _PLACEHOLDER, Action, Arg, Item, _allowed_items, _or, parse_call, resolve_item_ref
+from .domain import PLACEHOLDER, Action, Arg, Item, allowed_items, or_list, parse_call, resolve_item_ref
 
 Call = tuple[Action, Sequence[Arg]]  # an action and its (already checked) arguments
 
@@ -148,14 +148,14 @@ def _binding(action: Action, key: str, item: str, items: Mapping[str, Item]) -> 
     params = {p.name: p for p in action.params}
     if key.startswith("$") and not key.startswith("${"):
         param = params.get(key[1:])
-        ok = param is not None and param.type == "item" and item in _allowed_items(param, items)
+        ok = param is not None and param.type == "item" and item in allowed_items(param, items)
         return {key[1:]: item} if ok else None
-    refs = _PLACEHOLDER.findall(key)
+    refs = PLACEHOLDER.findall(key)
     if not refs:
         return {} if key == item else None
     if any(ref not in params for ref in refs):
         return None
-    for combo in itertools.product(*(_allowed_items(params[ref], items) for ref in refs)):
+    for combo in itertools.product(*(allowed_items(params[ref], items) for ref in refs)):
         values = dict(zip(refs, combo))
         if resolve_item_ref(key, values) == item:
             return values
@@ -245,9 +245,9 @@ def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items
     elif later:
         hint = f"step {later}, {texts[later - 1]}, makes {item} only later: move it before this step"
     elif found and (have or stock):
-        hint = f"{_or(found)} makes more {item}: add it before this step, or use fewer"
+        hint = f"{or_list(found)} makes more {item}: add it before this step, or use fewer"
     elif found:
-        hint = f"{_or(found)} makes {item}: add it before this step"
+        hint = f"{or_list(found)} makes {item}: add it before this step"
     elif have:
         hint = f"nothing makes more {item}: use at most {have}"
     elif stock:
@@ -275,7 +275,7 @@ def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items)
     if broken:
         hint = f"step {broken}, {texts[broken - 1]}, is wrong and may be meant to use it: fix step {broken}"
     elif found:
-        hint = f"use {'it' if left.amount == 1 else 'them'} up with {_or(found)}, or {fewer}"
+        hint = f"use {'it' if left.amount == 1 else 'them'} up with {or_list(found)}, or {fewer}"
     else:
         hint = fewer
     return Problem(left.step, message, hint)

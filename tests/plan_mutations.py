@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol, TypeVar
 
-from engine.domain import Domain, _allowed_items, parse_call
+from engine.domain import Domain, allowed_items, parse_call
 
 T = TypeVar("T")
 KINDS = ("drop_step", "swap_steps", "duplicate_step", "number_out_of_bounds", "unknown_action",
@@ -183,7 +183,7 @@ def wrong_item_kind(domain, steps, choose):
     options = []
     for i, k in _positions(steps, domain, "item"):
         param = domain.actions[parse_call(steps[i])[0]].params[k]
-        allowed = set(_allowed_items(param, domain.items))
+        allowed = set(allowed_items(param, domain.items))
         options += [(i, k, item) for item in domain.items if item not in allowed]
     if not options:
         return None
