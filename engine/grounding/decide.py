@@ -111,6 +111,11 @@ def _item_bound(item: str, domain: Domain) -> tuple[int, bool]:
     return item_limit(item, domain.items, domain.actions, domain.limits.max_quantity)
 
 
+def _task_args(task: Task, domain: Domain) -> list[str]:
+    """The items a task's steps pass as arguments, in order."""
+    return list(dict.fromkeys(str(a) for step in task.steps for a in step.args if str(a) in domain.items))
+
+
 def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
     """How much of each item the task's steps use or make (the largest single amount)."""
     amounts: dict[str, int] = {}
@@ -134,23 +139,30 @@ def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ..
     of that task's items (another surface for the one the task wipes): that task, with the item swapped in. The first such task in the order grounding found them; none when there is none."""
     named = [i for i in g.items if i in domain.items]
     fits = {}
-    for task_id in dict.fromkeys([*g.partial, *g.heads]):
+    for task_id in dict.fromkeys([*g.partial, *g.heads] or domain.tasks):
         swaps = [(old, new) for new in named if (old := _placeholder(new, task_id, domain))]
         if swaps:
             fits[task_id] = swaps
-    if len(fits) != 1:  # none, or several tasks it could be: no reading
+    if not fits:  # no swap: the one task named in part whose items cover what the message names, if one
+        covering = [t for t in dict.fromkeys([*g.partial, *g.heads])
+                    if named and set(named) <= set(_task_args(domain.tasks[t], domain))]
+        return (covering, g.changes) if len(covering) == 1 else ([], g.changes)
+    if len(fits) != 1:  # several tasks it could be: no reading
         return [], g.changes
     task_id, swaps = next(iter(fits.items()))
     return [task_id], (*g.changes, *({"op": "swap", "old": o, "new": n} for o, n in swaps))
 
 
 def _placeholder(item: str, task_id: str, domain: Domain) -> str | None:
-    """The item of ``item``'s kind that ``task_id`` passes where a parameter takes only that kind, if one."""
+    """The item of ``item``'s kind that ``task_id`` passes where a parameter takes that kind, if one (and
+    ``item`` is not in the task already)."""
     kind = domain.items[item].kind
+    if item in _task_args(domain.tasks[task_id], domain):
+        return None  # the task has it already: nothing for it to replace
     for step in domain.tasks[task_id].steps:
         for param, arg in zip(domain.actions[step.action].params, step.args):
-            if param.type == "item" and arg != item and arg in domain.items and \
-                    tuple(param.kinds) == (kind,) and domain.items[arg].kind == kind:
+            if param.type == "item" and arg in domain.items and (not param.kinds or kind in param.kinds) and \
+                    domain.items[arg].kind == kind:
                 return str(arg)
     return None
 
@@ -159,13 +171,17 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
     """The edit of ``task_id`` the changes ask for, or None when one makes no sense for that task
     (``lenient``: an item that may replace the task's own of its kind replaces it)."""
     present = _task_amounts(domain.tasks[task_id], domain)
+    named = _task_args(domain.tasks[task_id], domain)
     remove, add, swap, scale, counts = [], [], [], {}, {}
     for c in changes:
         op, item = c["op"], c.get("item")
         if op == "remove" and item in present:
             remove.append(item)
-        elif op == "swap" and c["old"] in present and c["new"] != c["old"]:
+        elif op == "swap" and (c["old"] in present or c["old"] in named) and c["new"] != c["old"]:
             swap.append((c["old"], c["new"]))
+        elif op == "only" and lenient and item in named:
+            kind = domain.items[item].kind
+            remove += [other for other in named if other != item and domain.items[other].kind == kind]
         elif op == "scale" and (item == ALL or item in present):
             scale[item] = c["factor"]
         elif op in ("add", "more") and item in present:

@@ -172,6 +172,7 @@ def _edit_words(parse: _Parse) -> None:
         elif op == "only":
             if (n := next_label(labels, i)) and n.kind == "item":
                 parse.doubts.append(f"'{lab.word}' keeps some items without saying what goes")
+                parse.changes.append({"op": "only", "item": n.value})  # a lenient reading may use it
         elif op in ("swap", "substitute"):
             _swap(parse, i, op)
         elif op == "instead":

@@ -5,13 +5,17 @@ from __future__ import annotations
 from py_trees.common import Status
 
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
-from ..grounding.words import FILLER
+from ..grounding.words import FILLER, OPS_WORDS
 from ..registry import Port
 from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
 DECIDES = ["clear", "modification", "infeasible", "ambiguous"]
-LOOSE = ["stray", "doubts", "unknown", "items", "changes", "quantities"]
+LOOSE = ["stray", "doubts", "edit_words", "unknown", "items", "changes", "quantities"]
+# Edit words that change a task whatever follows them; "with", "no", "just", "more" also sit in task names
+# and everyday requests, so alone they say nothing.
+EDIT_WORDS = OPS_WORDS - {"with", "no", "just", "more", "hold", "leave", "change", "rather", "times", "topped",
+                          "plus"}
 
 
 @leaf("ground_request", "action",
@@ -125,7 +129,9 @@ class GroundingAccounts(EngineBehaviour):
         used = {str(a) for step in steps for a in step.args}
         names = _name_words(self.runtime.domain.tasks[task_id]) if task_id in self.runtime.domain.tasks else set()
         strays = [w for w in g.get("stray", []) if not _sounds_like_any(w, names)]
-        return {"stray": strays, "doubts": list(g.get("doubts", [])),
+        changes = g.get("changes", [])
+        ops = [w for w in tokenize(g.get("text", "")) if w in EDIT_WORDS] if not changes else []
+        return {"stray": strays, "doubts": list(g.get("doubts", [])), "edit_words": ops,
                 "unknown": [u["text"] for u in g.get("unknown", [])],
                 "items": [i for i in g.get("items", []) if i not in used],
                 "changes": [str(c.get("op")) for c in g.get("changes", [])],

@@ -30,7 +30,8 @@ SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", 
            "items_named", "changes", "quantities", "unknown", "stray", "doubts", "option", "offered",
            *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
            "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
-           "accept_share", "items_outside_task", "talk", "social", "about_you")
+           "accept_share", "items_outside_task", "talk", "social", "about_you",
+           *(f"reads_as_{d}" for d in DECISIONS))
 
 
 def task_text(task: Task) -> str:
@@ -77,6 +78,7 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
     """The domain-free numbers of :data:`SCALARS`, in that order."""
     g = ground(situation.text, domain, previous=situation.previous)
     decision = decide(g, domain)
+    reading = decision or decide(g, domain, lenient=True)
     sims = np.sort(texts.tasks @ embedding)[::-1] if len(texts.task_ids) else np.zeros(1)
     second = sims[1] if len(sims) > 1 else 0.0
     toks = tokenize(situation.text)
@@ -101,7 +103,8 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             (sum(c in texts.catalogue for c in content) / len(content)) if content else 0.0,
             math.log1p(len(words)) / 3, *intent.features(), count(len(outside)),
             count(sum(t in TALK for t in words)), count(sum(t in SOCIAL for t in words)),
-            count(sum(t in ("you", "your", "yourself") for t in words))]
+            count(sum(t in ("you", "your", "yourself") for t in words)),
+            *(float(reading is not None and reading.category == d) for d in DECISIONS)]
 
 
 def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> np.ndarray:
