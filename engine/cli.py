@@ -59,6 +59,41 @@ def cmd_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_export(args: argparse.Namespace) -> int:
+    """Write a tree as BehaviorTree.CPP v4 XML (with a TreeNodesModel for Groot2), to -o or standard output."""
+    from .interchange import export_btcpp
+    from .load import load_tree
+    from .registry import default_registry
+    from .session import resolve_tree
+
+    registry = default_registry()
+    text = export_btcpp(load_tree(resolve_tree(args.tree), registry), registry)
+    if args.output is None:
+        print(text, end="")
+        return 0
+    Path(args.output).write_text(text, encoding="utf-8")
+    print(f"wrote {args.output}")
+    return 0
+
+
+def cmd_import(args: argparse.Namespace) -> int:
+    """Read BehaviorTree.CPP v4 XML into tree YAML, to -o (then checked like ``validate``) or standard output."""
+    from .interchange import import_btcpp, tree_yaml
+    from .load import check_file
+    from .source import read_bytes
+
+    text = tree_yaml(import_btcpp(read_bytes(args.file), args.file), Path(args.file).name)
+    if args.output is None:
+        print(text, end="")
+        return 0
+    Path(args.output).write_text(text, encoding="utf-8")
+    print(f"wrote {args.output}")
+    errors = check_file(args.output)
+    if errors:
+        _print_errors(errors)
+    return 1 if any(e.severity == "error" for e in errors) else 0
+
+
 def cmd_nodes(args: argparse.Namespace) -> int:
     from .registry import default_registry
 
@@ -540,6 +575,25 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["dot", "svg", "png", "ascii"], help="override the format")
     p.add_argument("--collapse-subtrees", action="store_true", help="draw each subtree use as one node")
     p.set_defaults(func=cmd_render)
+
+    p = sub.add_parser("export", help="write a tree as BehaviorTree.CPP v4 XML that Groot2 opens",
+                       description="Write a tree as a BehaviorTree.CPP v4 XML file: the root and each subtree as a "
+                                   "<BehaviorTree>, and a <TreeNodesModel> with every node type's ports, so Groot2 "
+                                   "can open and edit it (docs/authoring.md, 'Interchange with BehaviorTree.CPP "
+                                   "and Groot2').")
+    p.add_argument("tree", help="tree file or shipped tree name")
+    p.add_argument("--format", choices=["btcpp"], default="btcpp", help="output format (default: btcpp)")
+    p.add_argument("-o", "--output", help="XML file to write (default: standard output)")
+    p.set_defaults(func=cmd_export)
+
+    p = sub.add_parser("import", help="read a BehaviorTree.CPP v4 XML file into tree YAML",
+                       description="Read a BehaviorTree.CPP v4 XML file (as `export` writes it, or edited in "
+                                   "Groot2) into a bt-action tree YAML file; with -o the file written is then "
+                                   "checked like `validate` does (prompt paths are relative to it).")
+    p.add_argument("file", help="BehaviorTree.CPP v4 XML file")
+    p.add_argument("--format", choices=["btcpp"], default="btcpp", help="input format (default: btcpp)")
+    p.add_argument("-o", "--output", help="YAML file to write (default: standard output)")
+    p.set_defaults(func=cmd_import)
 
     p = sub.add_parser("nodes", help="list every registered node type with its ports and parameters",
                        description="List the node types a tree may use (built-ins and installed plugins).")
