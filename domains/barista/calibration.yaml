@@ -259,6 +259,133 @@ examples:
     labels: {physical_request: false}
 
   # ---------------------------------------------------------------------------------------------------
+  # More examples (second batch): other words, other situations
+  # ---------------------------------------------------------------------------------------------------
+  - id: clear-101
+    user: Could I grab a hot chocolate?
+    category: clear
+    task: hot_chocolate
+  - id: clear-102
+    user: Chai latte for me, thanks so much.
+    category: clear
+    task: chai_latte
+  - id: clear-103
+    user: An iced caramel latte, it is boiling outside today.
+    category: clear
+    task: iced_caramel_latte
+  - id: clear-104
+    user: One mocha, please, I'll drink it here.
+    category: clear
+    task: mocha
+  - id: clear-105
+    user: Hi there, americano please.
+    category: clear
+    task: americano
+  - id: clear-106
+    user: um a cap you chino
+    category: clear
+    task: cappuccino
+    note: Speech recognition split the word.
+  - id: clear-107
+    user: Whenever you're ready, a cup of tea with milk.
+    category: clear
+    task: cup_of_english_breakfast_tea
+  - id: clear-108
+    user: I fancy a spiced chai.
+    category: clear
+    task: chai_latte
+  - id: ambiguous-101
+    user: I'm so tired, what would wake me up?
+    category: ambiguous
+    labels: {physical_request: false}
+  - id: ambiguous-102
+    user: Something sweet and cold, please.
+    category: ambiguous
+    labels: {physical_request: true}
+    note: The iced caramel latte fits, maybe others; the robot should offer.
+  - id: ambiguous-103
+    user: A coffee with milk, whichever you like.
+    category: ambiguous
+    labels: {physical_request: true}
+    note: Latte, cappuccino and flat white all fit.
+  - id: ambiguous-104
+    user: What do most people order?
+    category: ambiguous
+    labels: {physical_request: false}
+  - id: ambiguous-105
+    user: the chocolatey one uh
+    category: ambiguous
+    note: Mocha or hot chocolate.
+  - id: modification-101
+    user: A mocha made with oat milk.
+    category: modification
+    task: mocha
+  - id: modification-102
+    user: Cappuccino, but skip the cocoa on top.
+    category: modification
+    task: cappuccino
+  - id: modification-103
+    user: Hot chocolate with marshmallows instead of the cream.
+    category: modification
+    task: hot_chocolate
+  - id: modification-104
+    user: Could you put a pump of hazelnut syrup in my latte?
+    category: modification
+    task: caffe_latte
+  - id: modification-105
+    user: An americano with a sugar, please.
+    category: modification
+    task: americano
+  - id: modification-106
+    user: A chai latte with soy milk.
+    category: modification
+    task: chai_latte
+  - id: modification-107
+    user: Two hot chocolates for the kids.
+    category: modification
+    task: hot_chocolate
+  - id: modification-108
+    user: An espresso and then a cup of tea.
+    category: modification
+    task: espresso
+  - id: infeasible-101
+    user: Can you make me a banana smoothie?
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: infeasible-102
+    user: A latte with rice milk, please.
+    category: infeasible
+    task: caffe_latte
+    labels: {physical_request: true, capability: true, feasibility: false}
+    note: There is no rice milk.
+  - id: infeasible-103
+    user: Ten flat whites for the office.
+    category: infeasible
+    task: flat_white
+    labels: {physical_request: true, capability: true, feasibility: false}
+    note: More than the limit of four.
+  - id: infeasible-104
+    user: Warm up this croissant for me.
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: infeasible-105
+    user: Could you mop up the spill by the door?
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: fallback-101
+    user: How long have you worked here?
+    category: fallback
+    labels: {physical_request: false}
+  - id: fallback-102
+    user: Lovely music you're playing.
+    category: fallback
+    labels: {physical_request: false}
+  - id: fallback-103
+    user: Sorry, wrong person, I was waving at my friend.
+    category: fallback
+    labels: {physical_request: false}
+
+  # ---------------------------------------------------------------------------------------------------
   # Answers to a proposed plan (user_agrees: accepts the plan exactly as proposed)
   # ---------------------------------------------------------------------------------------------------
   - id: agree-001

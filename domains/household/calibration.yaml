@@ -256,6 +256,131 @@ examples:
     labels: {physical_request: false}
 
   # ---------------------------------------------------------------------------------------------------
+  # More examples (second batch): other words, other situations
+  # ---------------------------------------------------------------------------------------------------
+  - id: clear-101
+    user: Could you do the washing up, please?
+    category: clear
+    task: load_and_run_the_dishwasher
+  - id: clear-102
+    user: Fold the clean washing for me.
+    category: clear
+    task: fold_the_laundry
+  - id: clear-103
+    user: Please hoover the floors downstairs.
+    category: clear
+    task: vacuum_downstairs
+  - id: clear-104
+    user: Pip, can you get my glasses?
+    category: clear
+    task: bring_my_reading_glasses
+  - id: clear-105
+    user: The worktops are sticky, wipe the counters please.
+    category: clear
+    task: wipe_the_kitchen_counters
+  - id: clear-106
+    user: Could I have a glass of water?
+    category: clear
+    task: bring_a_glass_of_water
+  - id: clear-107
+    user: take out the trash please
+    category: clear
+    task: take_out_the_rubbish
+  - id: clear-108
+    user: tidy up the lounge before the guests come
+    category: clear
+    task: tidy_the_living_room
+  - id: ambiguous-101
+    user: Everything is such a mess today.
+    category: ambiguous
+    labels: {physical_request: true}
+  - id: ambiguous-102
+    user: Where should I start with the chores?
+    category: ambiguous
+    labels: {physical_request: false}
+  - id: ambiguous-103
+    user: Can you sort out the dishes?
+    category: ambiguous
+    labels: {physical_request: true}
+    note: Clear the table or run the dishwasher.
+  - id: ambiguous-104
+    user: Give me a hand with the clutter.
+    category: ambiguous
+    labels: {physical_request: true}
+  - id: ambiguous-105
+    user: the uh the floor thing
+    category: ambiguous
+    note: Garbled; vacuuming perhaps.
+  - id: modification-101
+    user: Wipe the desk, please.
+    category: modification
+    task: wipe_the_kitchen_counters
+    note: The counters task on another surface.
+  - id: modification-102
+    user: Bring me the blanket, I'm cold.
+    category: modification
+    task: bring_my_reading_glasses
+  - id: modification-103
+    user: Vacuum the bedroom floor.
+    category: modification
+    task: vacuum_downstairs
+  - id: modification-104
+    user: Put the toys away and then take out the rubbish.
+    category: modification
+    task: put_the_toys_away
+  - id: modification-105
+    user: Tidy the living room, but leave the books where they are.
+    category: modification
+    task: tidy_the_living_room
+  - id: modification-106
+    user: Clear the dining table without wiping it down.
+    category: modification
+    task: clear_the_dining_table
+  - id: modification-107
+    user: Mop the kitchen floor for me.
+    category: modification
+    task: vacuum_downstairs
+    note: A new plan from the actions (mop_floor), nearest to the vacuuming task.
+  - id: modification-108
+    user: Fold the laundry, just four things.
+    category: modification
+    task: fold_the_laundry
+  - id: infeasible-101
+    user: Paint the garden fence.
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: infeasible-102
+    user: Iron my work shirts.
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: infeasible-103
+    user: Bring me fifteen books from upstairs.
+    category: infeasible
+    labels: {physical_request: true, capability: true, feasibility: false}
+    note: More books than the house has and than one plan may carry.
+  - id: infeasible-104
+    user: Walk the dog round the block.
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+  - id: infeasible-105
+    user: Fetch my passport from the safe.
+    category: infeasible
+    labels: {physical_request: true, capability: false}
+    note: No passport among the things it can fetch.
+  - id: fallback-101
+    user: What's your favourite room in the house?
+    category: fallback
+    labels: {physical_request: false}
+  - id: fallback-102
+    user: You did a great job yesterday.
+    category: fallback
+    labels: {physical_request: false}
+  - id: fallback-103
+    user: Oops, I was talking to the cat.
+    category: fallback
+    labels: {physical_request: false}
+
+  # ---------------------------------------------------------------------------------------------------
   # Answers to a proposed plan (user_agrees: accepts the plan exactly as proposed)
   # ---------------------------------------------------------------------------------------------------
   - id: agree-001

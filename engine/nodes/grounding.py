@@ -11,7 +11,7 @@ from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
 DECIDES = ["clear", "modification", "infeasible", "ambiguous"]
-LOOSE = ["stray", "doubts", "edit_words", "unknown", "items", "changes", "quantities"]
+LOOSE = ["stray", "unnamed", "doubts", "edit_words", "tasks", "unknown", "items", "changes", "quantities"]
 # Edit words that change a task whatever follows them; "with", "no", "just", "more" also sit in task names
 # and everyday requests, so alone they say nothing.
 EDIT_WORDS = OPS_WORDS - {"with", "no", "just", "more", "hold", "leave", "change", "rather", "times", "topped",
@@ -102,9 +102,10 @@ class CatalogueGuard(EngineBehaviour):
 
 
 @leaf("grounding_accounts", "condition",
-      "Succeed when catalogue grounding placed every word of the request (no stray words, unknown things, "
-      "doubts or items outside the task): a decision made by a head or a model may then be acted on at once; "
-      "fail otherwise, so the tree asks before it acts.",
+      "Succeed when catalogue grounding placed every word of the request and the request names the task, at "
+      "least in part (no stray words, unknown things, doubts, edit words, other tasks or items outside the "
+      "task): a decision made by a head or a model may then be acted on at once; fail otherwise, so the tree "
+      "asks before it acts.",
       params={"ignore": {"type": "array", "items": {"enum": LOOSE}, "uniqueItems": True,
                          "description": "Kinds of loose ends that do not count (e.g. [stray, doubts]: only a "
                                         "change or a thing the task lacks makes the guard fail)."}},
@@ -131,7 +132,11 @@ class GroundingAccounts(EngineBehaviour):
         strays = [w for w in g.get("stray", []) if not _sounds_like_any(w, names)]
         changes = g.get("changes", [])
         ops = [w for w in tokenize(g.get("text", "")) if w in EDIT_WORDS] if not changes else []
+        mentioned = {m["task"] for m in g.get("tasks", [])}
+        named = mentioned | set(g.get("partial", [])) | set(g.get("heads", []))
         return {"stray": strays, "doubts": list(g.get("doubts", [])), "edit_words": ops,
+                "unnamed": [] if task_id in named else [str(task_id)],
+                "tasks": sorted(mentioned - {task_id}),
                 "unknown": [u["text"] for u in g.get("unknown", [])],
                 "items": [i for i in g.get("items", []) if i not in used],
                 "changes": [str(c.get("op")) for c in g.get("changes", [])],
@@ -140,14 +145,17 @@ class GroundingAccounts(EngineBehaviour):
 
 
 def _name_words(task) -> set[str]:
-    """The stemmed words of a task's names, and the grammatical fillers a misheard word may stand for."""
+    """The stemmed words of a task's names."""
     texts = [task.id.replace("_", " "), task.title, *task.aliases]
-    return {stem(t) for text in texts for t in tokenize(text) if t.isalpha()} | FILLER
+    return {stem(t) for text in texts for t in tokenize(text) if t.isalpha()}
 
 
 def _sounds_like_any(word: str, words: set[str]) -> bool:
-    """A speech-to-text slip of one of ``words`` ("stares" for "stairs", "plaice" for "please")."""
+    """A speech-to-text slip of one of ``words`` (a task's names: "stares" for "stairs") or a misspelt filler
+    word; a word that only sounds like a filler ("thingy" like "think") is not noise."""
     said = stem(word.lower())
     key = sound(said)
-    return any(said == w or similarity(said, w) >= 0.8 or (len(said) >= 4 and len(key) >= 3 and key == sound(w))
-               for w in words)
+    if any(said == w or similarity(said, w) >= 0.8 or (len(said) >= 4 and len(key) >= 3 and key == sound(w))
+           for w in words):
+        return True
+    return any(similarity(said, w) >= 0.8 for w in FILLER)
