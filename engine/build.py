@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import fnmatch
 import uuid
 from collections.abc import Callable
@@ -10,15 +9,11 @@ from dataclasses import dataclass, field
 import py_trees
 
 from .registry import NodeRegistry
-from .spec import NodeSpec, TreeSpec
+from .spec import NodeSpec, TreeSpec, expand, rebase
+
+__all__ = ["BuildContext", "BuiltTree", "Substitution", "build", "rebase"]
 
 Substitution = Callable[[NodeSpec], py_trees.behaviour.Behaviour]
-
-
-def rebase(spec: NodeSpec, old: str, new: str) -> NodeSpec:
-    """A copy of ``spec`` whose paths start with ``new`` instead of ``old``."""
-    path = new + spec.path[len(old):]
-    return dataclasses.replace(spec, path=path, children=[rebase(c, old, new) for c in spec.children])
 
 
 @dataclass
@@ -57,9 +52,7 @@ class BuildContext:
 
     def build_subtree(self, node: NodeSpec) -> py_trees.behaviour.Behaviour:
         """Expand ``{type: subtree, ref: X}``: a fresh instance of X, with paths under the subtree node."""
-        ref = node.params["ref"]
-        definition = self.tree.subtrees[ref]
-        return self.build_node(rebase(definition, ref, node.path))
+        return self.build_node(expand(self.tree, node))
 
 
 def build(tree: TreeSpec, registry: NodeRegistry, substitutions: dict[str, Substitution] | None = None,

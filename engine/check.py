@@ -1,11 +1,11 @@
-"""Semantic checks a schema cannot express: known types, arity, ports, prompts, subtrees, names."""
+"""Semantic checks a schema cannot express: known types, arity, ports, prompts, names (subtree references
+are resolved, and checked, by ``engine.subtrees`` first; these checks see each use's instance)."""
 
 from __future__ import annotations
 
 from collections import Counter
 
 import jinja2
-import networkx as nx
 
 from .errors import ConfigError, did_you_mean
 from .prompts import template_error, variables
@@ -19,21 +19,19 @@ ANSWER_BY_TYPE_PARAM = {"llm_check": "yes_no", "confirm": "yes_no", "llm_choice"
 
 
 def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:
-    """Every semantic error of a schema-valid tree (and its prompt set)."""
+    """Every semantic error of a schema-valid, resolved tree (and its prompt set), each once."""
     errors: list[ConfigError] = []
     nodes = list(tree.all_nodes())
     errors += _types_and_arity(tree, nodes, registry)
     errors += _names(tree, [tree.root, *tree.subtrees.values()])
-    errors += _subtrees(tree, nodes)
     written = written_keys(nodes, registry) | set(tree.blackboard)
     errors += _ports(tree, nodes, registry, written)
     errors += _prompts(tree, nodes, registry, written)
-    return errors
+    return list(dict.fromkeys(errors))  # a subtree used twice with parameters is checked in each instance
 
 
 def _err(tree: TreeSpec, node: NodeSpec, key: str | None, message: str, hint: str = "") -> ConfigError:
-    pointer = pointer_join(node.pointer, key) if key else node.pointer
-    return tree.doc.error(pointer, message, hint)
+    return node.error(key, message, hint)
 
 
 def _types_and_arity(tree, nodes, registry) -> list[ConfigError]:
@@ -69,45 +67,6 @@ def _names(tree, roots) -> list[ConfigError]:
                                            f"the children of '{node.name}'", "give each sibling its own name"))
                     seen.add(child.name)
     return errors
-
-
-def _subtrees(tree, nodes) -> list[ConfigError]:
-    errors = []
-    graph = nx.DiGraph()
-    graph.add_nodes_from(["<root>", *tree.subtrees])
-    used = set()
-    owners = {id(n): "<root>" for n in tree.root.walk()}
-    for name, sub in tree.subtrees.items():
-        owners.update({id(n): name for n in sub.walk()})
-    refs = {}
-    for node in nodes:
-        if node.type != "subtree" or "ref" not in node.params:
-            continue
-        ref = node.params["ref"]
-        if ref not in tree.subtrees:
-            errors.append(_err(tree, node, "ref", f"undefined subtree '{ref}'", did_you_mean(ref, tree.subtrees)))
-            continue
-        graph.add_edge(owners[id(node)], ref)
-        refs[(owners[id(node)], ref)] = node
-        if owners[id(node)] == "<root>":
-            used.add(ref)
-    reachable = nx.descendants(graph, "<root>")
-    for name in tree.subtrees:
-        if name not in reachable:
-            errors.append(tree.doc.error(f"/subtrees/{name}", f"unused subtree '{name}'",
-                                         "reference it with {type: subtree, ref: ...} or remove it", key=True))
-    for cycle in sorted(_rotated(c) for c in nx.simple_cycles(graph)):
-        closing = refs[(cycle[-1], cycle[0])]
-        loop = " -> ".join([*cycle, cycle[0]])
-        errors.append(_err(tree, closing, "ref", f"subtree cycle: {loop}",
-                           "a subtree must not include itself"))
-    return errors
-
-
-def _rotated(cycle: list[str]) -> list[str]:
-    """A cycle starting at its smallest name, so reports do not depend on graph iteration order."""
-    start = cycle.index(min(cycle))
-    return cycle[start:] + cycle[:start]
 
 
 def written_keys(nodes, registry) -> set[str]:
@@ -158,7 +117,7 @@ def _prompts(tree, nodes, registry, written) -> list[ConfigError]:
         visible = set(GLOBAL_VARS) | written | set(manifest.template_vars)
         for param in manifest.template_params:
             if param in node.params:
-                errors += _template_errors(tree, node, tree.doc, pointer_join(node.pointer, param),
+                errors += _template_errors(tree, node, node.doc, pointer_join(node.pointer, param),
                                            str(node.params[param]), visible, f"'{param}'", own=True)
         for param in manifest.prompt_params:
             name = node.params.get(param)

@@ -8,16 +8,19 @@ schema, so one pass shows every error.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from . import schema, source
 from .build import BuiltTree, Substitution, build
 from .check import check_tree
-from .errors import ConfigError, ConfigErrors, EngineError, shorten
+from .errors import ConfigError, ConfigErrors, EngineError, did_you_mean, shorten
 from .prompts import PromptSet, prompt_set
 from .registry import NodeRegistry, default_registry
 from .resources import trees_dir
+from .source import pointer_join
 from .spec import TreeSpec, tree_spec
+from .subtrees import OpenTree, resolve
 
 # Top-level key -> file kind, most distinctive first (cases and calibration files also name their `domain`).
 KINDS = {"tree": "tree", "cases": "cases", "examples": "calibration", "prompts": "prompts", "domain": "domain"}
@@ -40,30 +43,48 @@ def _inside(path: Path, roots: list[Path]) -> bool:
         return False
 
 
-def _prompt_file(tree_doc: source.Document, value: str) -> tuple[source.Document | None, list[ConfigError]]:
-    """The prompt file a tree names: a .yaml file inside the tree's folder (sub-folders included) or
-    among the shipped trees' prompts, holding a top-level ``prompts:``. Nothing of another file is shown."""
-    folder, shown = tree_doc.path.parent, shorten(value)
+def _named_file(doc: source.Document, pointer: str, value: str, kind: str, what: str,
+                shipped: bool = False) -> tuple[source.Document | None, list[ConfigError]]:
+    """The file of ``kind`` a document names at ``pointer``: a .yaml file inside its folder (sub-folders
+    included) or among the shipped trees (with ``shipped``, also a shipped tree by name). Nothing of
+    another file is shown."""
+    folder, shown = doc.path.parent, shorten(value)
 
     def refused(message: str, hint: str = "") -> tuple[None, list[ConfigError]]:
-        return None, [tree_doc.error("/prompts", message, hint or f"paths are relative to {folder}/")]
+        return None, [doc.error(pointer, message, hint or f"paths are relative to {folder}/")]
 
     path = folder / value
+    if shipped and path.suffix not in (".yaml", ".yml") and re.fullmatch(r"[a-z][a-z0-9_]*", value):
+        path = trees_dir() / f"{value}.yaml"
+        if not path.is_file():
+            return refused(f"{what} '{shown}' not found", did_you_mean(value, (p.stem for p in trees_dir().glob(
+                "*.yaml"))) + f"; or name a file: {value}.yaml")
     if path.suffix not in (".yaml", ".yml"):
-        return refused(f"prompt file '{shown}' is not a .yaml or .yml file")
+        return refused(f"{what} '{shown}' is not a .yaml or .yml file")
     if not _inside(path, [folder, trees_dir()]):
-        return refused(f"prompt file '{shown}' is outside the tree's folder",
-                       f"keep prompt files in {folder}/ or below it, or name the shipped prompts")
+        return refused(f"{what} '{shown}' is outside the tree's folder", f"keep {what}s in {folder}/ or below "
+                       f"it, or name the shipped {'prompts' if kind == 'prompts' else 'trees'}")
     if not os.path.exists(path):
-        return refused(f"prompt file '{shown}' not found")
+        return refused(f"{what} '{shown}' not found")
     try:
-        doc = source.read(path)
+        found = source.read(path)
     except ConfigErrors as exc:  # errors about the file itself are reported where the tree names it
-        return None, [e if e.line else refused(f"prompt file '{shown}': {e.message}", e.hint)[1][0] for e in exc]
-    if detect_kind(doc) != "prompts":
-        return refused(f"'{shown}' is not a prompt file (it has no top-level 'prompts' key)",
-                       "a prompt file holds `system:` and `prompts:`")
-    return doc, []
+        return None, [e if e.line else refused(f"{what} '{shown}': {e.message}", e.hint)[1][0] for e in exc]
+    if detect_kind(found) != kind:
+        return refused(f"'{shown}' is not a {what} (it has no top-level '{kind}' key)",
+                       "a prompt file holds `system:` and `prompts:`" if kind == "prompts" else "")
+    return found, []
+
+
+def _open_tree(registry: NodeRegistry) -> OpenTree:
+    """How ``engine.subtrees`` opens the file of ``ref: FILE#NAME``: read and validated, not checked
+    (its subtrees are checked as instances in the using tree)."""
+    def open_tree(doc: source.Document, value: str, use) -> tuple[TreeSpec | None, list[ConfigError]]:
+        found, errors = _named_file(doc, pointer_join(use.pointer, "ref"), value, "tree", "tree file",
+                                    shipped=True)
+        errors = errors or schema.validate_tree(found, registry)
+        return (None if errors else tree_spec(found)), errors
+    return open_tree
 
 
 def _read_prompts(tree_doc: source.Document) -> tuple[PromptSet | None, list[ConfigError]]:
@@ -72,7 +93,7 @@ def _read_prompts(tree_doc: source.Document) -> tuple[PromptSet | None, list[Con
         return None, []
     if isinstance(value, dict):
         return prompt_set(tree_doc, value, base="/prompts"), []
-    doc, errors = _prompt_file(tree_doc, value)
+    doc, errors = _named_file(tree_doc, "/prompts", value, "prompts", "prompt file")
     if doc is None:
         return None, errors
     errors = schema.validate(doc, "prompts")
@@ -92,7 +113,8 @@ def _load_tree(doc: source.Document, registry: NodeRegistry) -> TreeSpec:
         raise ConfigErrors(errors)
     tree = tree_spec(doc)
     tree.prompts = prompts
-    found = check_tree(tree, registry)                                              # phase 3: check
+    found = resolve(tree, registry, _open_tree(registry))                            # phase 3: check
+    found = list(dict.fromkeys(found + check_tree(tree, registry)))
     tree.warnings = [e for e in found if e.severity == "warning"]
     if len(tree.warnings) < len(found):
         raise ConfigErrors(found)

@@ -15,7 +15,7 @@ from typing import Any
 from .errors import RegistrationError
 
 KINDS = ("composite", "decorator", "condition", "action", "subtree")
-RESERVED = ("type", "name", "description", "children")
+RESERVED = ("type", "name", "description", "children", "params")
 _TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
@@ -76,6 +76,7 @@ class NodeManifest:
             "description": {"type": "string", "description": "Free text for readers and diagrams."},
         }
         properties["children"] = {"$ref": "#/$defs/children"}  # arity by kind is checked later
+        properties["params"] = {"$ref": "#/$defs/params"}  # only on a subtree definition's top node (checked)
         properties.update(self.params)
         return {"title": self.type, "description": self.description, "type": "object",
                 "properties": properties, "required": ["type", *self.required],

@@ -32,13 +32,13 @@ from __future__ import annotations
 import re
 import shutil
 import textwrap
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .errors import EngineError
 from .registry import NodeManifest, NodeRegistry
-from .spec import NodeSpec, TreeSpec
+from .spec import NodeSpec, TreeSpec, expand
 
 FORMATS = ("dot", "svg", "png", "ascii")
 SUFFIXES = {".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png", ".txt": "ascii"}
@@ -101,23 +101,17 @@ class _View:
         return self.manifest.kind if self.manifest else "unknown"
 
 
-def _rebase(spec: NodeSpec, old: str, new: str) -> NodeSpec:
-    """Same paths as ``engine.build.rebase``: ``old`` prefix replaced by ``new`` (kept here so that
-    drawing imports no py_trees)."""
-    return replace(spec, path=new + spec.path[len(old):], children=[_rebase(c, old, new) for c in spec.children])
-
-
 def _view(spec: NodeSpec, tree: TreeSpec, registry: NodeRegistry, collapse: bool, stack: tuple[str, ...]) -> _View:
     manifest = registry.get(spec.type)
     view = _View(spec, manifest)
     if spec.type == "subtree" and (manifest is None or manifest.kind == "subtree"):
         ref = str(spec.params.get("ref", ""))
-        if ref not in tree.subtrees:
+        instance = expand(tree, spec)
+        if instance is None:
             view.note = f"undefined subtree '{ref}'"
         elif ref in stack:
             view.note = "recursive: " + " -> ".join([*stack[stack.index(ref):], ref])
         elif not collapse:
-            instance = _rebase(tree.subtrees[ref], ref, spec.path)
             view.children = [_view(instance, tree, registry, collapse, (*stack, ref))]
             view.expanded = True
         return view

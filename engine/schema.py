@@ -48,6 +48,17 @@ TREE_TOP: dict[str, Any] = {
 }
 
 
+SUBTREE_PARAMS: dict[str, Any] = {
+    "type": "object", "propertyNames": {"pattern": "^[a-z][a-z0-9_]*$"},
+    "description": "Parameters of this subtree definition (only on its top node); its nodes use them as "
+                   "`${name}` in parameter values, and each use fills them with `with: {name: value}`.",
+    "additionalProperties": {
+        "type": ["object", "null"], "additionalProperties": False,
+        "properties": {"description": {"type": "string", "description": "What the parameter sets."},
+                       "default": {"description": "Value when a use does not give one."}}}}
+PLACEHOLDER = re.compile(r"\$\{([a-z][a-z0-9_]*)\}")  # a subtree parameter in a node's parameter value
+
+
 @cache
 def load_schema(name: str) -> dict[str, Any]:
     """A shipped schema by short name (``tree``, ``prompts``, ``domain``, ``cases``)."""
@@ -75,6 +86,7 @@ def tree_schema(registry: Any) -> dict[str, Any]:
                  "description": "Display name; also makes the node's path, so it is unique among siblings."},
         "children": {"type": "array", "items": {"$ref": "#/$defs/node"},
                      "description": "Child nodes, ticked in order."},
+        "params": SUBTREE_PARAMS,
         "node": {
             "title": "node", "type": "object", "required": ["type"],
             "description": "A behaviour-tree node; `type` picks what it is (see `bt-action nodes`).",
@@ -107,14 +119,20 @@ def _node_validator(manifest: Any) -> Draft202012Validator:
     cached = _NODE_VALIDATORS.get(id(manifest))
     if cached is None or cached[0] is not manifest:  # the manifest is kept, so its id is not reused
         schema = {**manifest.params_schema(), "$defs": {"name": {"type": "string", "minLength": 1},
-                                                         "children": {"type": "array"}}}
+                                                         "children": {"type": "array"}, "params": SUBTREE_PARAMS}}
         cached = _NODE_VALIDATORS[id(manifest)] = (manifest, Draft202012Validator(schema))
     return cached[1]
 
 
+def validate_node(manifest: Any, data: dict[str, Any]) -> list[ValidationError]:
+    """One node's data against its type's schema (the loader checks a subtree's filled parameters so)."""
+    return list(_node_validator(manifest).iter_errors(data))
+
+
 def validate_tree(doc: Document, registry: Any) -> list[ConfigError]:
     """The tree schema, applied with O(1) dispatch on each node's type (the same per-type schemas as the
-    generated file, without evaluating one `if` per registered type at every node)."""
+    generated file, without evaluating one `if` per registered type at every node). Inside a subtree
+    definition a whole value ``${name}`` stands for a parameter: its type is checked once it is filled."""
     errors = validate(doc, "tree", _tree_shape_validator())
     data = doc.data if isinstance(doc.data, dict) else {}
     stack = [("/root", data.get("root"))]
@@ -128,6 +146,9 @@ def validate_tree(doc: Document, registry: Any) -> list[ConfigError]:
         manifest = registry.get(node.get("type")) if isinstance(node.get("type"), str) else None
         if manifest is not None:
             for error in _node_validator(manifest).iter_errors(node):
+                leaf = _leaf(error).instance
+                if pointer.startswith("/subtrees/") and isinstance(leaf, str) and PLACEHOLDER.fullmatch(leaf):
+                    continue
                 errors.extend(_convert(doc, error, pointer))
         children = node.get("children")
         if isinstance(children, list):

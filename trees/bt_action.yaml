@@ -6,7 +6,7 @@
 #    recursively, so the reference's `var_known` gate is not needed;
 #  - the reference's copy-pasted safety -> generate -> check -> explain -> confirm subtree is defined once
 #    (`modification`), and so is the KNOWNO mapping (`map_known_task`), which the "not actually new" redirect
-#    reuses instead of re-ticking the tree;
+#    reuses instead of re-ticking the tree, and the question among candidates (`offer_candidates`);
 #  - a proposed plan waits on the blackboard (`plan`); the user's answer is judged by an LLM yes/no check
 #    on the next turn, not by keywords or a sentiment model;
 #  - the feasibility check writes its reason in the same call, so the decline path costs no extra call.
@@ -123,18 +123,22 @@ subtrees:
                   - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear, no_means: modification}
                   - {type: execute, name: execute known task, task: task, category: clear}
               - {type: subtree, name: known but modified, ref: modification}
-      - type: sequence
-        name: ask which task
-        children:
-          - type: say
-            name: offer candidates
-            category: ambiguous
-            text: >-
-              {% if candidates %}I found more than one thing that could fit. Which one do you mean?
-              {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {% endfor %}Or would you
-              like something else?{% else %}I couldn't quite understand your request. Could you tell me
-              a bit more about what you would like?{% endif %}
-          - {type: await_user, name: wait for choice}
+      - {type: subtree, name: ask which task, ref: offer_candidates}
+
+  # Also used by bt_action_plus.yaml (`ref: bt_action.yaml#offer_candidates`).
+  offer_candidates:
+    type: sequence
+    name: offer candidates
+    children:
+      - type: say
+        name: say candidates
+        category: ambiguous
+        text: >-
+          {% if candidates %}I found more than one thing that could fit. Which one do you mean?
+          {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {% endfor %}Or would you
+          like something else?{% else %}I couldn't quite understand your request. Could you tell me
+          a bit more about what you would like?{% endif %}
+      - {type: await_user, name: wait for choice}
 
   modification:
     type: selector

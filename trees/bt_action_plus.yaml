@@ -10,7 +10,9 @@
 #  3. Plans: the planner applies an edit (from grounding, or named by the LLM as JSON), so the plan is
 #     right by construction; LLM generation with the checker's feedback (a repair loop) is the fallback,
 #     and after the last attempt the robot says what could not be done.
-# The prompts are the paper tree's, so one calibration serves both trees.
+# The prompts are the paper tree's, so one calibration serves both trees; so is the question among
+# candidates (`bt_action.yaml#offer_candidates`). Its `map_known_task` and `modification` are not the paper's:
+# they add grounding, the planner and repair, so they are defined here.
 tree: bt_action_plus
 description: Catalogue guards first, calibrated checks, planner for modifications, generation + repair as fallback.
 prompts: prompts/bt_action.yaml
@@ -80,7 +82,7 @@ root:
               name: grounded ambiguous
               children:
                 - {type: catalogue_guard, name: names several tasks, decides: ambiguous, candidates: candidates}
-                - {type: subtree, name: offer grounded candidates, ref: offer_candidates}
+                - {type: subtree, name: offer grounded candidates, ref: bt_action.yaml#offer_candidates}
             - {type: subtree, name: ask the model, ref: calibrated_checks}
 
 subtrees:
@@ -185,28 +187,14 @@ subtrees:
                       - type: sequence
                         name: make sure first
                         children:
-                          - {type: grounding_accounts, name: only unclear words, ignore: [stray]}
+                          - {type: grounding_accounts, name: only unclear words, ignore: [stray, unnamed]}
                           - type: say
                             name: ask to make sure
                             category: ambiguous
                             text: "Just to be sure: would you like the {{ task.title }}?"
                           - {type: await_user, name: wait for yes}
               - {type: subtree, name: known but modified, ref: modification}
-      - {type: subtree, name: ask which task, ref: offer_candidates}
-
-  offer_candidates:
-    type: sequence
-    name: offer candidates
-    children:
-      - type: say
-        name: say candidates
-        category: ambiguous
-        text: >-
-          {% if candidates %}I found more than one thing that could fit. Which one do you mean?
-          {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {% endfor %}Or would you
-          like something else?{% else %}I couldn't quite understand your request. Could you tell me
-          a bit more about what you would like?{% endif %}
-      - {type: await_user, name: wait for choice}
+      - {type: subtree, name: ask which task, ref: bt_action.yaml#offer_candidates}
 
   modification:
     type: selector

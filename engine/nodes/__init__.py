@@ -25,8 +25,15 @@ def register(registry: NodeRegistry) -> None:
     decorators.register(registry)
     blackboard.register(registry)
     registry.register(NodeManifest(
-        "subtree", "subtree", "Insert a subtree defined once under the tree's `subtrees:`.", _subtree,
-        params={"ref": {"type": "string", "description": "Name of the subtree under `subtrees:`."}},
+        "subtree", "subtree", "Insert a subtree defined once under `subtrees:`, of this tree or another file.",
+        _subtree,
+        params={"ref": {"type": "string", "pattern": r"^([^#]+#)?[a-z][a-z0-9_]*$",
+                        "description": "NAME of a subtree under this tree's `subtrees:`, or FILE#NAME: a tree "
+                                       "file (relative to this one) or a shipped tree's name, then its subtree."},
+                "with": {"type": "object", "description": "Values of the subtree's declared parameters, by name."},
+                "remap": {"type": "object", "additionalProperties": {"type": "string",
+                                                                      "pattern": "^[a-z][a-z0-9_]*$"},
+                          "description": "Blackboard keys renamed for this use: {key in the subtree: key here}."}},
         required=("ref",)))
     for cls in LEAVES:
         registry.register(cls.manifest)

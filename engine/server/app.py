@@ -92,15 +92,15 @@ class QuietExecutor:
 def node_catalogue(tree: Any, registry: Any) -> dict[str, dict[str, Any]]:
     """Every node of the built tree by path (subtree uses expanded as ``engine.build`` names them): type,
     kind, parameters, prompt and the blackboard keys it reads and writes."""
-    from ..build import rebase
+    from ..spec import expand
 
     out: dict[str, dict[str, Any]] = {}
 
     def walk(spec: Any, subtree: str | None = None) -> None:
         manifest = registry.get(spec.type)
-        if manifest and manifest.kind == "subtree" and spec.params.get("ref") in tree.subtrees:
-            ref = spec.params["ref"]
-            walk(rebase(tree.subtrees[ref], ref, spec.path), subtree=ref)
+        instance = expand(tree, spec) if manifest and manifest.kind == "subtree" else None
+        if instance is not None:
+            walk(instance, subtree=spec.params["ref"])
             return
         ports = manifest.ports if manifest else ()
         keys = {p.name: spec.params.get(p.name, p.default) for p in ports}
