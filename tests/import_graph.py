@@ -74,3 +74,61 @@ def import_graph(root: Path = ROOT) -> nx.DiGraph:
 def eager(graph: nx.DiGraph) -> nx.DiGraph:
     """The subgraph of module-level imports (those that run while a module loads)."""
     return graph.edge_subgraph([(a, b) for a, b, lazy in graph.edges(data="lazy") if not lazy]).copy()
+
+
+LAYERS = {  # layer -> the modules (or packages) it holds, in the order docs/architecture.md gives them
+    "config": ["errors", "source", "resources", "schema", "registry", "spec", "subtrees", "check", "prompts",
+               "load", "build"],
+    "domain": ["domain", "simulation", "plan", "planner", "edit", "grounding", "textguard"],
+    "llm": ["llm"],
+    "runtime": ["session", "runtime", "nodes", "scoring", "semantic", "calibration", "conformal", "stats"],
+    "evaluation": ["cases", "evaluate", "calibrate", "report"],
+    "presentation": ["render", "interchange", "cli", "server", "__main__"],
+}
+
+
+def _short(module: str) -> str:
+    """``engine.nodes.llm`` -> ``nodes``: a subpackage is drawn as one box."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else PACKAGE
+
+
+FOUNDATION = ("errors", "source", "resources")  # imported nearly everywhere: drawn without their edges
+
+
+def to_dot(graph: nx.DiGraph) -> str:
+    """The package's imports as DOT: a box per module or subpackage, a cluster per layer, module-level
+    imports solid, lazy (function-level) ones dashed; without the edges into ``FOUNDATION`` and the
+    command line's lazy ones (it loads each command's modules when the command runs)."""
+    edges: dict[tuple[str, str], bool] = {}
+    for a, b, lazy in graph.edges(data="lazy"):
+        key = (_short(a), _short(b))
+        if key[0] != key[1] and PACKAGE not in key and key[1] not in FOUNDATION and not (lazy and key[0] == "cli"):
+            edges[key] = edges.get(key, True) and lazy
+    lines = ["digraph imports {", '  graph [rankdir=BT, fontname="Helvetica", fontsize=11, ranksep=0.5];',
+             '  node [shape=box, style="rounded,filled", fillcolor="#f4f4f4", fontname="Helvetica", fontsize=10];',
+             '  edge [color="#555555", arrowsize=0.6];']
+    present, placed = {_short(m) for m in graph}, set()
+    for layer, names in LAYERS.items():
+        lines.append(f'  subgraph "cluster_{layer}" {{ label="{layer}"; style="rounded"; color="#999999";')
+        lines += [f'    "{n}";' for n in names if n in present]
+        placed.update(names)
+        lines.append("  }")
+    missing = sorted(present - placed - {PACKAGE})
+    if missing:
+        raise ValueError(f"modules in no layer of LAYERS: {missing}")
+    for (a, b), lazy in sorted(edges.items()):
+        lines.append(f'  "{a}" -> "{b}"' + (' [style=dashed, color="#aaaaaa"];' if lazy else ";"))
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":  # python tests/import_graph.py docs/imports.svg
+    import subprocess
+    import sys
+
+    out = Path(sys.argv[1] if len(sys.argv) > 1 else "docs/imports.svg")
+    svg = subprocess.run(["dot", "-Tsvg"], input=to_dot(import_graph()), capture_output=True, text=True,
+                         check=True).stdout
+    out.write_text(svg, encoding="utf-8")
+    print(f"wrote {out}")

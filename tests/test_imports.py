@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import networkx as nx
 
-from import_graph import eager, import_graph
+from import_graph import eager, import_graph, to_dot
 
 ALLOWED_LAZY = {
     # domain's semantic check runs simulation's flow check; simulation is built on domain's model.
@@ -57,3 +57,8 @@ def test_a_cycle_is_found(tmp_path):
     assert sorted(map(sorted, nx.simple_cycles(eager(graph)))) == [["engine.a", "engine.c", "engine.sub.b"]]
     assert graph.has_edge("engine.a", "engine.sub")
     assert not graph["engine.c"]["engine.a"]["lazy"]  # lazy only when every import of the pair is
+
+
+def test_every_module_has_a_layer_in_the_diagram():
+    dot = to_dot(import_graph())  # raises for a module docs/architecture.md does not place
+    assert '"load" -> "check";' in dot and '"registry" -> "nodes" [style=dashed' in dot
