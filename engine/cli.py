@@ -129,6 +129,14 @@ def _manifest_json(manifest) -> dict:
                        "description": p.description} for p in manifest.ports]}
 
 
+def cmd_catalogue(args: argparse.Namespace) -> int:
+    """Print the catalogue text of a domain exactly as prompts receive it (``{{ domain.catalogue }}``)."""
+    from .domain import load_domain
+
+    print(load_domain(args.domain).catalogue())
+    return 0
+
+
 def cmd_domains(args: argparse.Namespace) -> int:
     from .domain import find_domains, load_domain
 
@@ -608,6 +616,12 @@ def parser() -> argparse.ArgumentParser:
                                    "counts of actions, items and tasks. Exit 1 when one does not load.")
     p.add_argument("--json", action="store_true", help="machine-readable list")
     p.set_defaults(func=cmd_domains)
+
+    p = sub.add_parser("catalogue", help="print the catalogue text a model sees for a domain",
+                       description="Print the domain's tasks, actions and items exactly as the prompts' "
+                                   "{{ domain.catalogue }} renders them, to see what a model is told.")
+    p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
+    p.set_defaults(func=cmd_catalogue)
 
     p = sub.add_parser("schema", help="print a JSON Schema (tree, prompts, domain, cases)",
                        description="Print a shipped JSON Schema. The tree schema is generated from the node "

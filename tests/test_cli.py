@@ -86,3 +86,13 @@ def test_importing_the_embedded_provider_pins_litellms_cost_map_first():
             "assert os.environ['LITELLM_LOCAL_MODEL_COST_MAP'] == 'True'")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
+
+
+def test_catalogue_prints_what_the_prompts_see(capsys):
+    from engine.cli import main
+    from engine.domain import load_domain
+
+    assert main(["catalogue", "--domain", "barista"]) == 0
+    out = capsys.readouterr().out
+    assert out == load_domain("barista").catalogue() + "\n"
+    assert out.startswith("Known tasks:") and "Actions:" in out and "Items:" in out
