@@ -308,6 +308,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
                 continue
             if text.strip().lower() in ("exit", "quit", "/quit", "/exit"):
                 break
+            if not sys.stdin.isatty():  # piped turns: show them, so the output reads as the dialogue
+                print(f"you: {text}", flush=True)
             with _Thinking(f"{name} is thinking..."):
                 reply = session.send(text)
             _show(reply, name, args.trace)

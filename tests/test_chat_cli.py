@@ -28,6 +28,7 @@ def test_chat_reads_one_turn_per_line_and_replays_the_recorded_model(tmp_path):
     lines = result.stdout.splitlines()
     assert lines[0].startswith("Gregory: Hello!")
     assert sum(1 for line in lines if line.startswith("Gregory: ")) == 3, "greeting + one reply per turn"
+    assert [line[5:] for line in lines if line.startswith("you: ")] == TURNS.splitlines(), "piped turns shown"
     assert "LLM calls" in result.stdout and "p_yes=" in result.stdout
     events = [json.loads(line) for line in transcript.read_text().splitlines()]
     users = [e["content"] for e in events if e["event"] == "message" and e["role"] == "user"]
