@@ -82,6 +82,9 @@ class Scorers:
                 if self.heads is not None:
                     return
             self.heads, self.heads_source = heads, what
+            if what == "its own heads":
+                self.warnings.append(f"decisions use {self.domain.name}'s heads ({path}); the model decides a "
+                                     f"check only where its calibration shows more signal")
             if what != "its own heads":
                 self.warnings.append(f"domain {self.domain.name} has no heads of its own ({own}): decisions use "
                                      f"the cross-domain prior; run `bt-action calibrate --domain "
