@@ -163,3 +163,11 @@ def test_calibrate_heads_only_writes_a_heads_file(tmp_path, capsys):
     assert main(["calibrate", "--domain", "household", "--heads-only", "-o", str(out)]) == 0
     assert "user_agrees" in capsys.readouterr().out
     assert HeadSet.load(out).trained_on == ["household"]
+
+
+def test_greetings_around_a_named_task_do_not_stop_it_but_an_unknown_word_does():
+    with session() as s:
+        assert s.send("Evening! The bacon and egg sandwich, thanks, I'm starving.").done
+    with session() as s:
+        reply = s.send("The bacon and egg sandwich with kumquat jam")
+    assert not reply.done and reply.plan is None

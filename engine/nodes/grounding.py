@@ -129,7 +129,7 @@ class GroundingAccounts(EngineBehaviour):
         steps = self.runtime.domain.tasks[task_id].steps if task_id in self.runtime.domain.tasks else ()
         used = {str(a) for step in steps for a in step.args}
         names = _name_words(self.runtime.domain.tasks[task_id]) if task_id in self.runtime.domain.tasks else set()
-        strays = [w for w in g.get("stray", []) if not _sounds_like_any(w, names)]
+        strays = [w for w in g.get("stray", []) if w.lower() not in CHATTER and not _sounds_like_any(w, names)]
         changes = g.get("changes", [])
         ops = [w for w in tokenize(g.get("text", "")) if w in EDIT_WORDS] if not changes else []
         mentioned = {m["task"] for m in g.get("tasks", [])}
@@ -148,6 +148,15 @@ def _name_words(task) -> set[str]:
     """The stemmed words of a task's names."""
     texts = [task.id.replace("_", " "), task.title, *task.aliases]
     return {stem(t) for text in texts for t in tokenize(text) if t.isalpha()}
+
+
+# Words of conversation around a request (greetings, politeness, time of day, how one feels): never a part of
+# what is asked for, so a request that only adds these to a task's name still names just that task.
+CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "tomorrow", "yesterday", "lunch",
+           "dinner", "hello", "hiya", "howdy", "thanks", "thank", "cheers", "ta", "sorry", "excuse", "pardon",
+           "por", "favor", "gracias", "merci", "danke", "bitte", "grazie", "prego", "hungry", "starving",
+           "famished", "peckish", "thirsty", "tired", "absolutely", "totally", "really", "honestly", "lovely",
+           "sounds", "sound", "mate", "love", "dear", "buddy", "friend"}
 
 
 def _sounds_like_any(word: str, words: set[str]) -> bool:
