@@ -184,6 +184,7 @@ class Live:
         self.id, self.session, self.recorder = sid, session, recorder
         self.turns, self.stored = turns, stored  # committed turns, messages in the store
         self.lock = asyncio.Lock()
+        self.running = False  # a turn is under way: its message is in the store, its reply not yet
         self.used = time.monotonic()
 
 
@@ -331,6 +332,7 @@ class Service:
             message_id = message_id or uuid.uuid4().hex
             turn = live.turns + 1
             await self.run(self.store.begin_turn, sid, turn, message_id, text)
+            live.running = True
             self.hub.publish(sid, {"type": "message", "session": sid, "turn": turn, "role": "user", "content": text})
             try:
                 data = await self.run(self._turn, live, turn, message_id, text)
@@ -340,6 +342,8 @@ class Service:
             except Exception:
                 await self.run(self._drop, live)  # the store has the session as it was before the turn
                 raise
+            finally:
+                live.running = False
         self.hub.publish(sid, {"type": "reply", "session": sid, "turn": turn, "reply": data})
         return data
 
@@ -354,7 +358,7 @@ class Service:
                 "messages": await self.run(self.store.messages, sid),
                 "blackboard": record.state.get("blackboard", {}), "pending_proposal": record.state.get("shown"),
                 "interrupted": record.pending if not (live and live.lock.locked()) else None,
-                "busy": bool(live and live.lock.locked()), "transcript": record.transcript}
+                "busy": bool(live and live.running), "transcript": record.transcript}
 
     async def delete(self, sid: str) -> None:
         live = await self.get(sid)
