@@ -11,7 +11,6 @@ script every node, the oracle) the LLM decides everything, as in the paper.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -50,6 +49,7 @@ class Scorers:
         self.heads = self.prior = None
         self.warnings: list[str] = []
         self._cache: dict[tuple, Any] = {}
+        self._bank_cache: tuple[Any, list] | None = None
         if heads is not None:  # given (calibration measures a tree with heads that never saw the example)
             self.heads, self.heads_source = heads, "given"
         elif mode == "auto":
@@ -110,9 +110,14 @@ class Scorers:
             self._cache[key] = (features, embedding[0])
         return self._cache[key]
 
+    def use_bank(self, embeddings: Any, categories: list) -> None:
+        """Take these labelled requests as the neighbour bank (calibration: those of the other folds only)."""
+        self._bank_cache = (embeddings, categories)
+        self._cache.clear()
+
     def _bank(self, encoder: Any):
         """The domain's labelled calibration requests, embedded (for the neighbour features)."""
-        if getattr(self, "_bank_cache", None) is None:
+        if self._bank_cache is None:
             from .calibrate import load_examples
 
             examples, _ = load_examples(self.domain)
@@ -131,12 +136,8 @@ class Scorers:
             if intent is not None:
                 return intent
         head, heads = self._node_head(prompt)
-        fit, status = self.calibration.node(prompt)
-        llm_wins = fit is not None and fit.informative and (head is None or not head.informative or
-                                                           (fit.auc or 0) > (head.auc or 0))
-        if head is None or llm_wins:
-            return None
-        if not head.informative and fit is not None and (fit.auc or 0) > (head.auc or 0):
+        fit, _ = self.calibration.node(prompt)
+        if head is None or _llm_beats(fit, head):
             return None
         features, _ = self._situation(runtime, heads)
         p = float(head.head.p(features)[0])
@@ -254,9 +255,10 @@ class Scorers:
         return fit.qhat, status, node.params.get("permutations", fit.permutations)
 
 
-def describe(scorers: Scorers) -> str:
-    """One line for ``calibrate`` and the session's warnings: what decides in this domain."""
-    if scorers.heads is None:
-        return "the LLM alone (no heads)"
-    path = scorers.heads.path or Path("?")
-    return f"{scorers.heads_source} ({path})"
+def _llm_beats(fit: Any, head: Any) -> bool:
+    """Whether the calibrated LLM decides a check instead of its head: it carries signal where the head does
+    not, or its AUC is higher while it carries signal or the head does not either."""
+    if fit is None:
+        return False
+    higher = (fit.auc or 0) > (head.auc or 0)
+    return (fit.informative and (not head.informative or higher)) or (not head.informative and higher)

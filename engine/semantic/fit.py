@@ -20,7 +20,7 @@ from ..domain import Domain
 from ..llm.base import Backend, LLMError
 from .encoder import CachedEncoder, Encoder, default_encoder
 from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
-from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds
+from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds, softmax
 from .knowno import TaskModel, fit_beta, prototypes
 from .store import HeadSet, KnownoHead, NodeHead
 
@@ -172,15 +172,9 @@ def _beta(sims: list[np.ndarray], truth: list[int]) -> float:
     from .knowno import BETAS
 
     def total(beta: float) -> float:
-        return sum(float(np.log(max(1e-12, _share(sims[i], beta)[truth[i]]))) for i in range(len(sims)))
+        return sum(float(np.log(max(1e-12, softmax(beta * sims[i])[truth[i]]))) for i in range(len(sims)))
 
     return max(BETAS, key=total)
-
-
-def _share(row: np.ndarray, beta: float) -> np.ndarray:
-    z = beta * row
-    e = np.exp(z - z.max())
-    return e / e.sum()
 
 
 def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own: bool) -> KnownoHead | None:
@@ -190,7 +184,8 @@ def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own
     is_none = np.array([true_option(s.example) == NONE for s in rows])
     oof: list[tuple[dict, str | None, str | None]] = []  # (probs, true option, category)
     for test in folds(is_none, 5, seed):
-        train = [rows[i] for i in range(len(rows)) if i not in set(test.tolist())]
+        held = set(test.tolist())
+        train = [rows[i] for i in range(len(rows)) if i not in held]
         if len({true_option(s.example) == NONE for s in train}) < 2:
             continue
         models: dict[str, TaskModel] = {}
@@ -255,7 +250,7 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
         for i in part:
             example = usable[i]
             with Session(tree, domain, _Refuse(), calibration=None, heads=heads) as session:
-                session.scorers._bank_cache = bank
+                session.scorers.use_bank(*bank)
                 session.history = [session.history[0], *(Message(r, t, 0.0) for r, t in example.history)]
                 reply = session.send(example.user)
             right = reply.category == example.category and (example.category != "clear" or
