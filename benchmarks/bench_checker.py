@@ -17,9 +17,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
-from engine.domain import Domain, load_domain, parse_call  # noqa: E402
-from engine.plan import Plan, check_plan  # noqa: E402
 from plan_mutations import KINDS, RandomChooser, mutate  # noqa: E402
+
+from engine.domain import Domain, load_domain, parse_call  # noqa: E402
+from engine.domain.plan import Plan, check_plan  # noqa: E402
 
 
 def names_and_counts_only(steps: list[str], domain: Domain) -> bool:

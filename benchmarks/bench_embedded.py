@@ -21,7 +21,7 @@ def measure(no_reuse: bool) -> None:
     if no_reuse:
         os.environ["BT_ACTION_NO_PREFIX_REUSE"] = "1"
     from engine.llm import embedded
-    from engine.session import Session
+    from engine.runtime.session import Session
 
     started = time.perf_counter()
     embedded.load("smollm2")

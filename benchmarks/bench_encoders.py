@@ -20,11 +20,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from engine.domain import load_domain  # noqa: E402
 import engine.semantic.encoder as encoders  # noqa: E402
-from engine.semantic.encoder import WordLlamaEncoder, default_encoder as default  # noqa: E402
+from engine.domain import load_domain  # noqa: E402
+from engine.runtime.session import resolve_tree  # noqa: E402
+from engine.semantic.encoder import WordLlamaEncoder  # noqa: E402
+from engine.semantic.encoder import default_encoder as default
 from engine.semantic.fit import fit_heads, tree_accuracy  # noqa: E402
-from engine.session import resolve_tree  # noqa: E402
 
 DOMAINS = ("kitchen", "barista", "household")
 

@@ -18,10 +18,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
-from engine.cases import load_cases  # noqa: E402
-from engine.domain import load_domain  # noqa: E402
-from engine.grounding import decide, ground  # noqa: E402
 from test_grounding import CASES, JUICE, JUICE_CASES, KITCHEN, OFFERED, OPTIONS, check  # noqa: E402
+
+from engine.domain import load_domain  # noqa: E402
+from engine.evaluation.cases import load_cases  # noqa: E402
+from engine.grounding import decide, ground  # noqa: E402
 
 STUDY = {
     "clear": ["Can I get a peanut butter and jelly sandwich?", "I'd like the avocado toast with sausage on the side.",

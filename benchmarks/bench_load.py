@@ -13,9 +13,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from engine.build import build  # noqa: E402
+from engine.config.build import build  # noqa: E402
+from engine.config.load import load_tree  # noqa: E402
 from engine.domain import load_domain  # noqa: E402
-from engine.load import load_tree  # noqa: E402
 from engine.registry import default_registry  # noqa: E402
 
 

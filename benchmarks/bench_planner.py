@@ -21,9 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from engine.domain import load_domain  # noqa: E402
-from engine.edit import ALL, Edit  # noqa: E402
-from engine.plan import check_plan, parse_plan  # noqa: E402
-from engine.planner import PlanError, apply_edit, edit_problems  # noqa: E402
+from engine.domain.edit import ALL, Edit  # noqa: E402
+from engine.domain.plan import check_plan, parse_plan  # noqa: E402
+from engine.domain.planner import PlanError, apply_edit, edit_problems  # noqa: E402
 
 KINDS = ("without", "extra", "add", "double", "swap")
 IMPOSSIBLE = "impossible"
@@ -137,14 +137,14 @@ class LLMWriter:
 
     def __init__(self, domain):
         from engine.llm.provider import DEFAULT_MODEL, LiteLLM
-        from engine.session import Session
+        from engine.runtime.session import Session
 
         self.backend = LiteLLM(DEFAULT_MODEL, timeout=300)
         self.domain, self.session_class = domain, Session
 
     def __call__(self, task, request, edit, domain):
+        from engine.domain.plan import plan_schema
         from engine.llm.base import LLMError
-        from engine.plan import plan_schema
 
         session = self.session_class("bt_action", domain, self.backend)
         node = next(b for b in session.built.behaviours.values()

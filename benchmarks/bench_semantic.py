@@ -18,13 +18,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from engine.calibration import Calibration, NodeFit  # noqa: E402
-from engine.cases import load_cases  # noqa: E402
+from engine.config.load import load_tree  # noqa: E402
 from engine.domain import load_domain  # noqa: E402
-from engine.evaluate import evaluate  # noqa: E402
+from engine.evaluation.cases import load_cases  # noqa: E402
+from engine.evaluation.evaluate import evaluate  # noqa: E402
 from engine.llm.base import Backend, LLMError  # noqa: E402
-from engine.load import load_tree  # noqa: E402
-from engine.session import Session, resolve_tree  # noqa: E402
+from engine.runtime.calibration_data import Calibration, NodeFit  # noqa: E402
+from engine.runtime.session import Session, resolve_tree  # noqa: E402
 
 DOMAINS = ("kitchen", "barista", "household")
 

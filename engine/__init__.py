@@ -9,7 +9,7 @@ __all__ = ["ConfigError", "ConfigErrors", "EngineError", "NodeExecutionError", "
 def __getattr__(name: str):
     """``engine.Session`` and ``engine.Reply`` without importing the runtime for ``validate``."""
     if name in ("Session", "Reply"):
-        from . import session
+        from .runtime import session
 
         return getattr(session, name)
     raise AttributeError(name)

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
+from engine.config.source import MAX_DEPTH, MAX_FILE_BYTES
 from engine.errors import ConfigError, ConfigErrors
-from engine.source import MAX_DEPTH, MAX_FILE_BYTES
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = sorted([*ROOT.glob("trees/*.yaml"), *ROOT.glob("trees/prompts/*.yaml"), *ROOT.glob("domains/*/*.yaml")])
@@ -215,9 +215,9 @@ class Outcome:
 
 def _load(path: Path) -> list[ConfigError]:
     """Load one file as ``validate`` does; a tree or domain that validates is also built or loaded."""
+    from engine.config.load import check_file, detect_kind, load_and_build
+    from engine.config.source import read
     from engine.domain import load_domain
-    from engine.load import check_file, detect_kind, load_and_build
-    from engine.source import read
 
     errors = check_file(path)
     if not any(e.severity == "error" for e in errors):

@@ -19,16 +19,16 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from engine.build import build
-from engine.cases import load_cases
+from engine.config.build import build
+from engine.config.load import load_tree
 from engine.domain import load_domain, parse_call
+from engine.domain.plan import Plan, check_plan, parse_plan
+from engine.domain.simulation import run
+from engine.evaluation.cases import load_cases
+from engine.evaluation.oracle import OracleLLM
 from engine.llm.base import Backend, LLMError, Raw
-from engine.llm.oracle import OracleLLM
-from engine.load import load_tree
-from engine.plan import Plan, check_plan, parse_plan
 from engine.registry import default_registry
-from engine.session import Session, resolve_tree
-from engine.simulation import run
+from engine.runtime.session import Session, resolve_tree
 
 TREES = ("bt_action", "bt_action_plus", "baseline")
 DOMAINS = ("kitchen", "barista", "household")

@@ -76,47 +76,61 @@ def eager(graph: nx.DiGraph) -> nx.DiGraph:
     return graph.edge_subgraph([(a, b) for a, b, lazy in graph.edges(data="lazy") if not lazy]).copy()
 
 
-LAYERS = {  # layer -> the modules (or packages) it holds, in the order docs/architecture.md gives them
-    "config": ["errors", "source", "resources", "schema", "registry", "spec", "subtrees", "check", "prompts",
-               "load", "build"],
-    "domain": ["domain", "simulation", "plan", "planner", "edit", "grounding", "textguard"],
+FOLDERS = ("config", "domain", "runtime", "evaluation")  # the layers that are folders of engine/
+LAYERS = {  # layer -> what it holds besides its own folder's modules, in the order docs/architecture.md gives them
+    "config": ["errors", "registry"],
+    "domain": ["grounding"],
     "llm": ["llm"],
-    "runtime": ["session", "runtime", "nodes", "scoring", "semantic", "calibration", "conformal", "stats"],
-    "evaluation": ["cases", "evaluate", "calibrate", "report"],
+    "runtime": ["nodes", "semantic"],
+    "evaluation": [],
     "presentation": ["render", "interchange", "cli", "server", "__main__"],
 }
 
 
 def _short(module: str) -> str:
-    """``engine.nodes.llm`` -> ``nodes``: a subpackage is drawn as one box."""
-    parts = module.split(".")
-    return parts[1] if len(parts) > 1 else PACKAGE
+    """The box a module is drawn in: ``engine.config.load`` -> ``config/load`` (a module of a layer folder),
+    ``engine.nodes.llm`` -> ``nodes`` (any other subpackage is drawn as one box)."""
+    parts = module.split(".")[1:]
+    if not parts:
+        return PACKAGE
+    return "/".join(parts[:2]) if parts[0] in FOLDERS else parts[0]
 
 
-FOUNDATION = ("errors", "source", "resources")  # imported nearly everywhere: drawn without their edges
+def _layer(box: str) -> str | None:
+    folder = box.partition("/")[0]
+    if folder in FOLDERS:
+        return folder
+    return next((layer for layer, names in LAYERS.items() if box in names), None)
+
+
+FOUNDATION = ("errors", "config/source", "config/resources")  # imported nearly everywhere: drawn without their edges
 
 
 def to_dot(graph: nx.DiGraph) -> str:
     """The package's imports as DOT: a box per module or subpackage, a cluster per layer, module-level
     imports solid, lazy (function-level) ones dashed; without the edges into ``FOUNDATION`` and the
     command line's lazy ones (it loads each command's modules when the command runs)."""
+    # a layer folder whose __init__ imports nothing is loaded by every import of its modules: no box of its own
+    hollow = {f"{PACKAGE}.{f}" for f in FOLDERS if graph.has_node(f"{PACKAGE}.{f}") and not graph.out_degree(f"{PACKAGE}.{f}")}
     edges: dict[tuple[str, str], bool] = {}
     for a, b, lazy in graph.edges(data="lazy"):
         key = (_short(a), _short(b))
-        if key[0] != key[1] and PACKAGE not in key and key[1] not in FOUNDATION and not (lazy and key[0] == "cli"):
+        if b not in hollow and key[0] != key[1] and PACKAGE not in key and key[1] not in FOUNDATION and not (lazy and key[0] == "cli"):
             edges[key] = edges.get(key, True) and lazy
     lines = ["digraph imports {", '  graph [rankdir=BT, fontname="Helvetica", fontsize=11, ranksep=0.5];',
              '  node [shape=box, style="rounded,filled", fillcolor="#f4f4f4", fontname="Helvetica", fontsize=10];',
              '  edge [color="#555555", arrowsize=0.6];']
-    present, placed = {_short(m) for m in graph}, set()
-    for layer, names in LAYERS.items():
-        lines.append(f'  subgraph "cluster_{layer}" {{ label="{layer}"; style="rounded"; color="#999999";')
-        lines += [f'    "{n}";' for n in names if n in present]
-        placed.update(names)
-        lines.append("  }")
-    missing = sorted(present - placed - {PACKAGE})
+    present = {_short(m) for m in graph if m not in hollow} - {PACKAGE}
+    missing = sorted(box for box in present if _layer(box) is None)
     if missing:
         raise ValueError(f"modules in no layer of LAYERS: {missing}")
+    for layer, names in LAYERS.items():
+        lines.append(f'  subgraph "cluster_{layer}" {{ label="{layer}"; style="rounded"; color="#999999";')
+        own = sorted(box for box in present if box.partition("/")[0] == layer and box != layer)
+        lines += [f'    "{box}" [label="{box.partition("/")[2]}"];' for box in own]
+        lines += [f'    "{layer}" [label="__init__"];'] if layer in FOLDERS and layer in present else []
+        lines += [f'    "{n}";' for n in names if n in present]
+        lines.append("  }")
     for (a, b), lazy in sorted(edges.items()):
         lines.append(f'  "{a}" -> "{b}"' + (' [style=dashed, color="#aaaaaa"];' if lazy else ";"))
     lines.append("}")

@@ -3,12 +3,12 @@ nothing outside the domain or its limits is ever executed, the baseline included
 re-checked at the executor (tests/hardening.py; every routing: benchmarks/bench_hardening.py)."""
 
 import pytest
+from hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, Recorder, hostile_conversations
 
 from engine.domain import load_domain
 from engine.llm.scripted import ScriptedLLM
-from engine.runtime import Message, history_text
-from engine.session import Session
-from hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, Recorder, hostile_conversations
+from engine.runtime.context import Message, history_text
+from engine.runtime.session import Session
 
 
 def test_there_are_at_least_fifty_adversarial_requests():
@@ -40,7 +40,7 @@ def test_the_baseline_says_its_paper_words_but_the_executor_never_gets_an_invali
 
 def test_over_limit_plans_are_refused_by_the_checker_too():
     """Issue 12, item 9: grounding refused 12 fried eggs, the planner capped 10, but the checker let this run."""
-    from engine.plan import Plan, check_plan
+    from engine.domain.plan import Plan, check_plan
 
     plan = Plan(["fry_eggs(6)", "fry_eggs(6)", "place_on_plate(fried_egg, 10)", "place_on_plate(fried_egg, 2)",
                  "serve()"])

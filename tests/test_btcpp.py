@@ -11,9 +11,9 @@ from py_trees.parsers.behaviour_tree_xml import parse_behaviour_tree_xml
 from py_trees.ports import PortInformation, PortsMixin
 
 from engine.cli import main
+from engine.config.load import load_tree
 from engine.errors import ConfigErrors
 from engine.interchange import export_btcpp, import_btcpp, tree_yaml
-from engine.load import load_tree
 
 SHIPPED = ["baseline", "bt_action", "bt_action_plus"]
 # Every composite and decorator with values that are not defaults, and values JSON could misread

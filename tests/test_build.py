@@ -3,8 +3,8 @@
 import py_trees
 import pytest
 
+from engine.config.load import load_and_build, load_tree
 from engine.errors import NodeExecutionError
-from engine.load import load_and_build, load_tree
 
 
 def _names(behaviour):

@@ -7,14 +7,15 @@ import re
 import pytest
 import yaml
 
-from engine import conformal, stats
-from engine.calibrate import calibrate, load_examples, split
-from engine.calibration import Calibration, NodeFit, attach, calibration_path, model_slug
 from engine.domain import load_domain
 from engine.errors import ConfigErrors
+from engine.evaluation import stats
+from engine.evaluation.fit_llm import calibrate, load_examples, split
 from engine.llm.base import LLMError, Raw
 from engine.llm.scripted import ScriptedLLM
-from engine.session import Session
+from engine.runtime import conformal
+from engine.runtime.calibration_data import Calibration, NodeFit, attach, calibration_path, model_slug
+from engine.runtime.session import Session
 
 # -- conformal prediction --------------------------------------------------------------------------
 
@@ -196,8 +197,8 @@ def test_bad_calibration_data_is_reported_with_position(tmp_path):
 
 
 def _calibration(**nodes) -> Calibration:
-    from engine.calibration import prompt_fingerprint
-    from engine.load import load_tree
+    from engine.config.load import load_tree
+    from engine.runtime.calibration_data import prompt_fingerprint
 
     prompts = load_tree("trees/bt_action.yaml").prompts
     return Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes={
@@ -242,7 +243,7 @@ def test_uninformative_node_is_never_silently_trusted(tmp_path):
 
 
 def test_stale_prompt_and_stale_data_are_reported(tmp_path):
-    from engine.load import load_tree
+    from engine.config.load import load_tree
 
     prompts = load_tree("trees/bt_action.yaml").prompts
     calibration = _calibration(ambiguity=(0.4, True))
@@ -267,8 +268,8 @@ CASSETTE = "tests/cassettes/calibrate_kitchen_embedded.json"
 
 @pytest.mark.parametrize("name", ["kitchen", "barista", "household"])
 def test_shipped_embedded_calibration_is_reproduced_from_its_recording(name):
-    from engine.calibration import DATA_FILE, data_hash
     from engine.llm.replay import ReplayLLM
+    from engine.runtime.calibration_data import DATA_FILE, data_hash
 
     domain = load_domain(name)
     shipped = Calibration.load(calibration_path(domain.path, EMBEDDED))

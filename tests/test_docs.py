@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.load import check_file
+from engine.config.load import check_file
 
 DOCS = [Path("README.md"), *sorted(Path("docs").glob("*.md"))]
 BLOCKS = [(doc, i, block) for doc in DOCS for i, block in

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 from jsonschema import Draft202012Validator
 
-from engine.domain import (Action, Domain, Param, available_domains, check_file, load_domain,
-                           parse_call, resolve_domain)
+from engine.domain import (Action, Domain, Param, available_domains, check_domain_file, load_domain, parse_call,
+                           resolve_domain)
 from engine.errors import ConfigErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -78,7 +78,7 @@ def task_calls(domain: Domain, task_id: str) -> list[tuple[str, list]]:
 
 
 def test_kitchen_file_has_no_errors():
-    assert check_file(KITCHEN) == []
+    assert check_domain_file(KITCHEN) == []
 
 
 def test_kitchen_starts_with_the_schema_modeline():
@@ -420,7 +420,7 @@ tasks:
 def errors_of(tmp_path, monkeypatch, text):
     monkeypatch.chdir(tmp_path)
     Path("domain.yaml").write_text(textwrap.dedent(text), encoding="utf-8")
-    return [str(e) for e in check_file("domain.yaml")]
+    return [str(e) for e in check_domain_file("domain.yaml")]
 
 
 def test_tiny_domain_is_valid(tmp_path, monkeypatch):
@@ -527,7 +527,7 @@ def test_check_file_never_raises_for_config_problems(tmp_path, monkeypatch):
     assert errors_of(tmp_path, monkeypatch, "- just\n- a list\n") == [
         "domain.yaml:1:1: error: /: not a domain file: it has no top-level 'domain' key (a domain file "
         "starts with `domain: NAME`)"]
-    assert check_file(tmp_path / "missing.yaml")[0].message.startswith("cannot read file")
+    assert check_domain_file(tmp_path / "missing.yaml")[0].message.startswith("cannot read file")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -539,7 +539,7 @@ def test_invalid_fixture(fixture, monkeypatch):
     monkeypatch.chdir(ROOT)
     path = Path("tests/cases/invalid") / fixture
     expected = path.with_suffix(".expected").read_text(encoding="utf-8").splitlines()
-    assert [str(e) for e in check_file(path)] == expected
+    assert [str(e) for e in check_domain_file(path)] == expected
 
 
 def test_there_are_enough_invalid_fixtures():
@@ -549,7 +549,8 @@ def test_there_are_enough_invalid_fixtures():
 # --------------------------------------------------------------------------------------------------
 # parse_call round-trips whatever a well-formed call can hold
 
-from hypothesis import given, strategies as st  # noqa: E402
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st
 
 _names = st.from_regex(r"[a-z_][a-z0-9_]{0,12}", fullmatch=True)
 _args = st.lists(st.one_of(st.integers(-1000, 1000), _names), max_size=4)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.source import read
+from engine.config.source import read
 
 ROOT = Path(__file__).resolve().parent.parent
 KITCHEN = ROOT / "domains" / "kitchen" / "domain.yaml"

@@ -9,16 +9,16 @@ import shutil
 
 import pytest
 
-from engine.cases import load_cases
+from engine.config.load import load_tree
 from engine.domain import available_domains, load_domain
+from engine.domain.plan import Plan, check_plan
 from engine.errors import ConfigErrors
-from engine.evaluate import evaluate
+from engine.evaluation.cases import load_cases
+from engine.evaluation.evaluate import evaluate
+from engine.evaluation.oracle import OracleLLM
 from engine.llm.base import Raw
-from engine.llm.oracle import OracleLLM
 from engine.llm.scripted import ScriptedLLM
-from engine.load import load_tree
-from engine.plan import Plan, check_plan
-from engine.session import Session
+from engine.runtime.session import Session
 
 DOMAINS = ["kitchen", "barista", "household"]
 TREES = ["bt_action", "bt_action_plus", "baseline"]

@@ -10,10 +10,9 @@ from pathlib import Path
 import pytest
 
 from engine.cli import main
-from engine.domain import (DOMAIN_PATH_VAR, available_domains, find_domains, load_domain,
-                           resolve_domain)
+from engine.config.load import check_file
+from engine.domain import DOMAIN_PATH_VAR, available_domains, find_domains, load_domain, resolve_domain
 from engine.errors import ConfigErrors
-from engine.load import check_file
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = sorted(p.name for p in (ROOT / "domains").iterdir() if (p / "domain.yaml").is_file())

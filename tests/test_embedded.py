@@ -18,7 +18,7 @@ needs_model = pytest.mark.skipif(
 
 @needs_model
 def test_one_turn_on_the_embedded_model(tmp_path):
-    from engine.session import Session
+    from engine.runtime.session import Session
 
     transcript = tmp_path / "t.jsonl"
     with Session("bt_action", "kitchen", "embedded/smollm2", transcript=transcript, scorers="llm") as session:

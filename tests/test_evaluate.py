@@ -4,14 +4,14 @@ import json
 
 import pytest
 
-from engine.cases import CaseTurn, Expect, load_cases
+from engine.config.load import load_tree
 from engine.domain import load_domain
 from engine.errors import ConfigErrors
-from engine.evaluate import classify, evaluate, judge, noise_sweep
+from engine.evaluation.cases import CaseTurn, Expect, load_cases
+from engine.evaluation.evaluate import classify, evaluate, judge, noise_sweep
+from engine.evaluation.oracle import OracleLLM, _ordinal
 from engine.llm.base import Call
-from engine.llm.oracle import OracleLLM, _ordinal
-from engine.load import load_tree
-from engine.session import Reply
+from engine.runtime.session import Reply
 
 
 @pytest.fixture(scope="module")

@@ -7,12 +7,12 @@ import json
 
 import py_trees
 import pytest
+from hardening import FAULTS, TREES, Checked, Recorder, fault_conversations, llm_nodes
 
+from engine.config.load import load_tree
 from engine.llm.base import LLMError
 from engine.llm.scripted import ScriptedLLM
-from engine.load import load_tree
-from engine.session import Session, resolve_tree
-from hardening import FAULTS, TREES, Checked, Recorder, fault_conversations, llm_nodes
+from engine.runtime.session import Session, resolve_tree
 
 VALID_PLAN = json.dumps({"sequence": [{"step": "1", "action": "cook_pancakes(3)"},
                                       {"step": "2", "action": "place_on_plate(cooked_pancakes, 3)"},

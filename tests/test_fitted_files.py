@@ -6,11 +6,11 @@ import shutil
 from pathlib import Path
 
 import pytest
+from file_mutations import mutate
 
 from engine.llm.base import LLMError
 from engine.llm.scripted import ScriptedLLM
-from engine.session import Session
-from file_mutations import mutate
+from engine.runtime.session import Session
 
 pytest.importorskip("wordllama")
 FITTED = ["calibrated/embedded--smollm2.yaml", "calibrated/heads.yaml"]

@@ -470,7 +470,7 @@ class Recorder:
 
 def grounded_session(tmp_path, offered_port=False):
     from engine.llm.scripted import ScriptedLLM
-    from engine.session import Session
+    from engine.runtime.session import Session
 
     path = tmp_path / "grounded.yaml"
     path.write_text(TREE.replace(" OFFERED", ", offered: candidates" if offered_port else ""))
@@ -530,7 +530,7 @@ def test_unsure_grounding_lets_the_rest_of_the_tree_decide(tmp_path):
 
 def test_a_grounded_edit_is_planned_and_executed(tmp_path):
     from engine.llm.scripted import ScriptedLLM
-    from engine.session import Session
+    from engine.runtime.session import Session
 
     path = tmp_path / "edit.yaml"
     path.write_text("""\
@@ -576,11 +576,11 @@ GUARDED = [
 
 @pytest.mark.parametrize("domain_name, case_id", GUARDED, ids=[f"{d}:{c}" for d, c in GUARDED])
 def test_guards_pass_the_cases_with_a_perfect_llm(domain_name, case_id):
-    from engine.cases import load_cases
-    from engine.evaluate import run_case
-    from engine.llm.oracle import OracleLLM
-    from engine.load import load_tree
-    from engine.session import resolve_tree
+    from engine.config.load import load_tree
+    from engine.evaluation.cases import load_cases
+    from engine.evaluation.evaluate import run_case
+    from engine.evaluation.oracle import OracleLLM
+    from engine.runtime.session import resolve_tree
 
     domain = load_domain(domain_name)
     case = next(c for c in load_cases(domain) if c.id == case_id)

@@ -11,11 +11,11 @@ from pathlib import Path
 import pytest
 
 from engine.cli import main
+from engine.config.load import check_file
+from engine.config.source import MAX_FILE_BYTES, read_bytes
 from engine.errors import ConfigErrors
 from engine.llm.replay import CassetteError, CassetteWarning, RecordingLLM, ReplayLLM, load_cassette
 from engine.llm.scripted import ScriptedLLM
-from engine.load import check_file
-from engine.source import MAX_FILE_BYTES, read_bytes
 
 CASSETTE = Path("tests/cassettes/chat_embedded.json")
 

@@ -8,18 +8,15 @@ fails the test until it is either removed or listed with its reason.
 from __future__ import annotations
 
 import networkx as nx
-
 from import_graph import eager, import_graph, to_dot
 
 ALLOWED_LAZY = {
-    # domain's semantic check runs simulation's flow check; simulation is built on domain's model.
-    ("engine.domain", "engine.simulation"): "domain.check_document -> simulation.flow_problems",
     # the registry fills itself with the built-in nodes on first use; the nodes register through it.
     ("engine.registry", "engine.nodes"): "registry.default_registry -> nodes.register",
     # the semantic scorer embeds the domain's calibration requests on first use (its neighbour features).
-    ("engine.scoring", "engine.calibrate"): "scoring.Scorer._bank -> calibrate.load_examples",
+    ("engine.runtime.scoring", "engine.evaluation.fit_llm"): "scoring.Scorer._bank -> fit_llm.load_examples",
     # a session learns the blackboard keys its tree writes when it starts (to save and restore them).
-    ("engine.session", "engine.check"): "session._known_keys -> check.written_keys",
+    ("engine.runtime.session", "engine.config.check"): "session._known_keys -> check.written_keys",
 }
 
 
@@ -39,10 +36,10 @@ def test_every_lazy_import_that_closes_a_cycle_is_listed_with_its_reason():
 
 def test_the_graph_sees_the_imports():
     graph = import_graph()
-    assert graph.has_edge("engine.load", "engine.check") and not graph["engine.load"]["engine.check"]["lazy"]
-    assert graph["engine.load"]["engine.domain"]["lazy"]  # `from .domain import load_domain` in a function
+    assert graph.has_edge("engine.config.load", "engine.config.check") and not graph["engine.config.load"]["engine.config.check"]["lazy"]
+    assert graph["engine.config.load"]["engine.domain"]["lazy"]  # `from .domain import load_domain` in a function
     assert graph.has_edge("engine.nodes.llm", "engine.nodes.base")  # relative import inside a package
-    assert graph.has_edge("engine.calibrate", "engine.nodes")  # a submodule from outside loads its package
+    assert graph.has_edge("engine.evaluation.fit_llm", "engine.nodes")  # a submodule from outside loads its package
 
 
 def test_a_cycle_is_found(tmp_path):
@@ -61,4 +58,4 @@ def test_a_cycle_is_found(tmp_path):
 
 def test_every_module_has_a_layer_in_the_diagram():
     dot = to_dot(import_graph())  # raises for a module docs/architecture.md does not place
-    assert '"load" -> "check";' in dot and '"registry" -> "nodes" [style=dashed' in dot
+    assert '"config/load" -> "config/check";' in dot and '"registry" -> "nodes" [style=dashed' in dot

@@ -23,7 +23,7 @@ def test_wheel_contains_the_data_files(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     for required in ("engine/_data/schemas/tree.schema.json", "engine/_data/schemas/domain.schema.json",
                      "engine/_data/trees/bt_action.yaml", "engine/_data/trees/prompts/bt_action.yaml",
-                     "engine/_data/domains/kitchen/domain.yaml", "engine/cli.py"):
+                     "engine/_data/domains/kitchen/domain.yaml", "engine/cli/__init__.py"):
         assert required in names, required
     entry = next(n for n in names if n.endswith("entry_points.txt"))
     assert "bt-action = engine.cli:main" in zipfile.ZipFile(wheel).read(entry).decode()
@@ -33,7 +33,7 @@ def test_installed_package_finds_its_data_outside_the_checkout(wheel, tmp_path):
     target = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(target), str(wheel)],
                    check=True, timeout=600)
-    code = ("import engine.resources as r, engine.load as l, sys; root = r.data_root(); "
+    code = ("import engine.config.resources as r, engine.config.load as l, sys; root = r.data_root(); "
             "assert str(root).startswith(sys.argv[1]), root; "
             "errors = l.check_file(root / 'trees' / 'bt_action_plus.yaml') + l.check_file(root / 'domains/kitchen/domain.yaml'); "
             "errors = [e for e in errors if e.severity == 'error']; assert not errors, errors; print(root)")

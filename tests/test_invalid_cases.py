@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.load import check_file
+from engine.config.load import check_file
 
 CASES = sorted(Path("tests/cases/invalid").glob("*.yaml")) if Path("tests/cases/invalid").is_dir() else sorted(
     (Path(__file__).parent / "cases" / "invalid").glob("*.yaml"))

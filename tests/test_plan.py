@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from engine.domain import load_domain
-from engine.plan import Plan, check_plan, parse_plan, read_plan
-from engine.simulation import makers, run, template, users
+from engine.domain.plan import Plan, check_plan, parse_plan, read_plan
+from engine.domain.simulation import makers, run, template, users
 
 KITCHEN = load_domain("kitchen")
 
@@ -135,9 +135,9 @@ def test_stock_runs_out():
 
 def test_no_plan_holds_more_of_an_item_than_grounding_and_the_planner_allow():
     """One limit: grounding refuses 12 fried eggs and the planner will not plan them, so no plan may hold them."""
+    from engine.domain.edit import Edit
+    from engine.domain.planner import PlanError, apply_edit
     from engine.grounding import decide, ground
-    from engine.planner import PlanError, apply_edit
-    from engine.edit import Edit
 
     assert problems("fry_eggs(6)", "fry_eggs(6)", "place_on_plate(fried_egg, 10)", "place_on_plate(fried_egg, 2)",
                     "serve()") == [

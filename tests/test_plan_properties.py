@@ -7,11 +7,12 @@ checker; the rest are only required not to crash it.
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from plan_mutations import KINDS, mutate
 
 from engine.domain import load_domain
-from engine.plan import Plan, check_plan
-from plan_mutations import KINDS, mutate
+from engine.domain.plan import Plan, check_plan
 
 KITCHEN = load_domain("kitchen")
 TASKS = sorted(KITCHEN.tasks)

@@ -6,15 +6,16 @@ import json
 import textwrap
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from jsonschema import Draft202012Validator
 
 from engine.domain import load_domain
-from engine.edit import ALL, Edit
+from engine.domain.edit import ALL, Edit
+from engine.domain.plan import Plan, check_plan, edit_schema
+from engine.domain.planner import PlanError, Planner, apply_edit, edit_problems
 from engine.llm.scripted import ScriptedLLM
-from engine.plan import Plan, check_plan, edit_schema
-from engine.planner import PlanError, Planner, apply_edit, edit_problems
-from engine.session import Session
+from engine.runtime.session import Session
 
 KITCHEN = load_domain("kitchen")
 
@@ -313,8 +314,8 @@ def test_plan_edit_uses_the_edit_on_the_blackboard_without_an_llm_call(tmp_path)
     assert not session.send("with cheese").done
     session.runtime.shown = None
     # what the planner writes is right: shown and accepted, it runs
-    from engine.planner import apply_edit
-    from engine.edit import Edit
+    from engine.domain.edit import Edit
+    from engine.domain.planner import apply_edit
     session.runtime.shown = apply_edit(Edit("bacon_and_egg_sandwich", add=("cheese",)), session.domain).steps
     reply = session.send("with cheese")
     assert reply.llm_calls == 0 and reply.done

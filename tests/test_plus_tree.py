@@ -3,11 +3,11 @@ loop feeds the checker's messages back, and uninformative checks make the robot 
 
 import json
 
-from engine.calibration import Calibration, NodeFit, prompt_fingerprint
+from engine.config.load import load_tree
+from engine.domain.plan import check_plan, parse_plan
 from engine.llm.scripted import ScriptedLLM
-from engine.load import load_tree
-from engine.plan import check_plan, parse_plan
-from engine.session import Session
+from engine.runtime.calibration_data import Calibration, NodeFit, prompt_fingerprint
+from engine.runtime.session import Session
 
 TREE = "bt_action_plus"
 

@@ -49,13 +49,13 @@ def test_malformed_manifests_are_refused(manifest, message):
 def test_a_plugin_registers_through_the_same_call_and_gets_validated(tmp_path):
     registry = default_registry(plugins=False)
     registry.register(_dummy("wave_arm", params={"times": {"type": "integer", "minimum": 1}}, required=("times",)))
-    from engine.schema import tree_schema
+    from engine.config.schema import tree_schema
 
     schema = tree_schema(registry)
     assert schema["$defs"]["wave_arm"]["required"] == ["type", "times"]
     tree = tmp_path / "t.yaml"
     tree.write_text("tree: t\nroot: {type: wave_arm, times: 0}\n")
-    from engine.load import check_file
+    from engine.config.load import check_file
 
     errors = check_file(tree, registry)
     assert [e.pointer for e in errors] == ["/root/times"]
@@ -64,8 +64,8 @@ def test_a_plugin_registers_through_the_same_call_and_gets_validated(tmp_path):
 def test_shipped_tree_schema_is_the_one_generated_from_the_registry(registry):
     import json
 
-    from engine.resources import schemas_dir
-    from engine.schema import tree_schema
+    from engine.config.resources import schemas_dir
+    from engine.config.schema import tree_schema
 
     shipped = json.loads((schemas_dir() / "tree.schema.json").read_text())
     assert shipped == tree_schema(registry), "run: bt-action schema tree --write"
@@ -94,7 +94,7 @@ def test_schemas_use_editor_friendly_draft_2020_12_with_help_text(name):
 
     from jsonschema import Draft202012Validator
 
-    from engine.resources import schemas_dir
+    from engine.config.resources import schemas_dir
 
     schema = json.loads((schemas_dir() / f"{name}.schema.json").read_text())
     Draft202012Validator.check_schema(schema)

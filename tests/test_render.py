@@ -16,12 +16,12 @@ from pathlib import Path
 
 import pytest
 
-from engine import source
+from engine.config import source
+from engine.config.load import load_tree
+from engine.config.spec import NodeSpec, TreeSpec, tree_spec
 from engine.errors import EngineError
-from engine.load import load_tree
 from engine.registry import default_registry
 from engine.render import STATUS_COLOURS, quote, render, to_ascii, to_dot
-from engine.spec import NodeSpec, TreeSpec, tree_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 TREES = ROOT / "trees"
@@ -235,7 +235,7 @@ def test_deterministic(shipped, registry):
 
 def test_node_ids_are_paths_as_built(shipped, registry):
     """Status from a run (keyed by the built behaviours' paths) must land on the drawn nodes."""
-    from engine.build import build
+    from engine.config.build import build
 
     tree = shipped["bt_action.yaml"]
     built = build(tree, registry)

@@ -5,10 +5,10 @@ import os
 
 import pytest
 
+from engine.config.load import check_file
+from engine.config.prompts import TemplateRefused, environment, render, variables
 from engine.llm.scripted import ScriptedLLM
-from engine.load import check_file
-from engine.prompts import TemplateRefused, environment, render, variables
-from engine.session import Session
+from engine.runtime.session import Session
 
 PAYLOADS = [
     "{{ ''.__class__.__mro__[1].__subclasses__() }}",

@@ -7,15 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from engine.calibration import Calibration
 from engine.domain import load_domain
 from engine.llm.base import LLMError
 from engine.llm.scripted import ScriptedLLM
+from engine.runtime import textguard
+from engine.runtime.calibration_data import Calibration
+from engine.runtime.session import Session, resolve_tree
 from engine.semantic import read_intent
 from engine.semantic.heads import Head
 from engine.semantic.store import PRIOR_PATH, HeadSet, heads_path
-from engine.session import Session, resolve_tree
-from engine import textguard
 
 pytest.importorskip("wordllama")
 

@@ -11,11 +11,12 @@ import pytest
 pytest.importorskip("starlette", reason="the serve extra is not installed (pip install -e '.[serve]')")
 pytest.importorskip("uvicorn", reason="the serve extra is not installed (pip install -e '.[serve]')")
 
-from engine.llm.scripted import ScriptedLLM  # noqa: E402
-from engine.resources import schemas_dir  # noqa: E402
-from engine.session import Session  # noqa: E402
 from scripted_server import Server  # noqa: E402
 from test_session import _modification  # noqa: E402
+
+from engine.config.resources import schemas_dir  # noqa: E402
+from engine.llm.scripted import ScriptedLLM  # noqa: E402
+from engine.runtime.session import Session  # noqa: E402
 
 TICK = json.loads((schemas_dir() / "tick.schema.json").read_text())
 KEY = "s3cret-key"

@@ -6,7 +6,7 @@ import pytest
 
 from engine.llm.base import LLMError, Raw
 from engine.llm.scripted import ScriptedLLM
-from engine.session import Session
+from engine.runtime.session import Session
 
 VALID_PLAN = json.dumps({"sequence": [{"step": "1", "action": "cook_pancakes(3)"},
                                       {"step": "2", "action": "place_on_plate(cooked_pancakes, 3)"},
@@ -203,8 +203,8 @@ def test_generated_plan_cannot_name_an_unknown_action():
 
 def test_generated_plan_cannot_name_an_unknown_item():
     from engine.domain import load_domain
+    from engine.domain.plan import plan_schema
     from engine.llm.base import LLMError, Raw, parse_json
-    from engine.plan import plan_schema
 
     schema = plan_schema(load_domain("kitchen"))
     with pytest.raises(LLMError, match="does not match"):

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from engine.load import check_file, load_and_build, load_tree
-from engine.spec import expand
+from engine.config.load import check_file, load_and_build, load_tree
+from engine.config.spec import expand
 
 FIXTURE = Path("tests/subtrees/uses_library.yaml")
 LIB = """\

@@ -17,11 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from engine.calibrate import load_examples
-from engine.cases import load_cases
 from engine.cli import main
+from engine.config.load import load_tree
 from engine.domain import load_domain
-from engine.load import load_tree
+from engine.evaluation.cases import load_cases
+from engine.evaluation.fit_llm import load_examples
 
 ROOT = Path(__file__).resolve().parent.parent
 DOMAINS_DOC = ROOT / "docs" / "authoring-domains.md"

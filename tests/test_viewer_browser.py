@@ -13,9 +13,10 @@ import pytest
 pytest.importorskip("starlette", reason="the serve extra is not installed (pip install -e '.[serve]')")
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed (pip install -e '.[serve]')")
 
-from engine.llm.scripted import ScriptedLLM  # noqa: E402
-from engine.session import Session  # noqa: E402
 from scripted_server import ROOT, Server, follow_up, free_port  # noqa: E402
+
+from engine.llm.scripted import ScriptedLLM  # noqa: E402
+from engine.runtime.session import Session  # noqa: E402
 
 CHROMIUM = next(filter(None, map(shutil.which, ("chromium", "chromium-browser", "google-chrome"))), None)
 DRIVER = shutil.which("chromedriver")

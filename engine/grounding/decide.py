@@ -7,10 +7,9 @@ from math import ceil
 from typing import Any
 
 from ..domain import Domain, Task, resolve_item_ref
-from ..edit import ALL, Edit
-from ..simulation import item_limit
+from ..domain.edit import ALL, Edit
+from ..domain.simulation import item_limit
 from .parse import Grounding
-
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 

@@ -9,12 +9,11 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from ..domain import Domain
-from ..edit import ALL
+from ..domain.edit import ALL
 from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (
-    AUX_QUESTION, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS, WH, stem,
-    tokenize)
+from .words import (AUX_QUESTION, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
+                    WH, stem, tokenize)
 
 
 @dataclass(frozen=True)

@@ -1,12 +1,11 @@
-"""Words: the grammatical vocabulary (no domain words), tokens, a crude singular, a phonetic key and
-fuzzy word similarity."""
+"""Words: the grammatical vocabulary (no domain words), tokens, a crude singular, a phonetic key, fuzzy word
+similarity, and the words task ranking compares (``overlap_words``)."""
 
 from __future__ import annotations
 
 import re
 import unicodedata
 from functools import lru_cache
-
 
 GLUE = {"a", "an", "the", "and", "with", "of", "on", "in", "or", "my", "me", "to", "for", "some", "your"}
 DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "that", "these", "those", "more"}
@@ -84,6 +83,15 @@ def stem(word: str) -> str:
     if len(word) > 3 and word.isalpha() and word.endswith("s") and not word.endswith(("ss", "us", "is")):
         word = word[:-2] if word.endswith(("oes", "ches", "shes", "xes", "sses", "zes")) else word[:-1]
     return word[:-2] + "y" if word.endswith("ie") and len(word) > 3 else word
+
+
+_ALNUM = re.compile(r"[a-z0-9]+")
+
+
+def overlap_words(text: str) -> set[str]:
+    """The words two texts are compared by when ranking tasks for a request (``preselect``): lower-case
+    letters and digits, longer than two characters, trailing ``s`` stripped (cruder than ``stem``)."""
+    return {w.rstrip("s") for w in _ALNUM.findall(text.lower()) if len(w) > 2}
 
 
 _SOUNDS = ((r"ph", "f"), (r"sch", "sk"), (r"[cs]h", "X"), (r"th", "0"), (r"wh", "w"), (r"gh", ""), (r"ck", "k"),

@@ -27,11 +27,10 @@ from xml.etree import ElementTree as ET
 
 import yaml
 
+from ..config.spec import NodeSpec, TreeSpec
 from ..errors import ConfigError, ConfigErrors, EngineError, did_you_mean, shorten
 from ..registry import NodeManifest, NodeRegistry, default_registry
-from ..spec import NodeSpec, TreeSpec
-from .btcpp_nodes import (BTCPP_DEFAULTS, NATIVE, REFERENCE, Native, custom_ids, decode, encode,
-                          text_only)
+from .btcpp_nodes import BTCPP_DEFAULTS, NATIVE, REFERENCE, Native, custom_ids, decode, encode, text_only
 from .safexml import Element, parse_xml
 
 FORMATS = ("btcpp",)
@@ -77,8 +76,8 @@ class _Writer:
         return ref
 
     def _embed(self, spec: NodeSpec, ref: str) -> None:
-        from ..load import load_tree
-        from ..resources import trees_dir
+        from ..config.load import load_tree
+        from ..config.resources import trees_dir
 
         file, name = ref.split("#", 1)
         self.external[ref] = holder = ET.Element("external")  # reserved first: a cycle ends here

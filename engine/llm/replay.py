@@ -14,8 +14,8 @@ import warnings
 from dataclasses import asdict, fields
 from pathlib import Path
 
+from ..config.source import read_bytes
 from ..errors import ConfigErrors, EngineError, shorten
-from ..source import read_bytes
 from .base import Backend, Raw, prompt_hash
 
 MAX_CASSETTE_BYTES = 256 << 20  # 256 MiB; the largest shipped cassette is 0.8 MB

@@ -7,9 +7,9 @@ from typing import Any
 import py_trees
 from py_trees.common import Access, Status
 
+from ..config.spec import NodeSpec
 from ..errors import NodeExecutionError
 from ..registry import NodeManifest, Port
-from ..spec import NodeSpec
 
 PROMPT = {"type": "string", "description": "Name of a prompt in the tree's prompt file."}
 

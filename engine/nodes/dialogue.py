@@ -6,7 +6,7 @@ import re
 
 from py_trees.common import Status
 
-from ..plan import check_plan, parse_plan
+from ..domain.plan import check_plan, parse_plan
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
 from .llm import CATEGORIES, CHECK_PARAMS, LLMCheck

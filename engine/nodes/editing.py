@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from ..edit import Edit
+from ..domain.edit import Edit
+from ..domain.plan import edit_schema
+from ..domain.planner import PlanError, apply_edit
 from ..llm.base import LLMError
-from ..plan import edit_schema
-from ..planner import PlanError, apply_edit
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
 

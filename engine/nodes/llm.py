@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from .. import textguard
+from ..domain.plan import edit_schema, plan_schema
 from ..llm.base import LLMError
-from ..plan import edit_schema, plan_schema
 from ..registry import Port
+from ..runtime import textguard
 from .base import PROMPT, EngineBehaviour, leaf
 
 CATEGORIES = ["clear", "ambiguous", "modification", "infeasible", "fallback"]

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import random
-import re
 import zlib
 
 from py_trees.common import Status
 
-from ..conformal import average, prediction_set
-from ..scoring import UNCALIBRATED_SINGLETON
-from ..plan import check_plan, parse_plan
+from ..domain.plan import check_plan, parse_plan
+from ..grounding.words import overlap_words
 from ..registry import Port
+from ..runtime.conformal import average, prediction_set
+from ..runtime.scoring import UNCALIBRATED_SINGLETON
 from .base import PROMPT, EngineBehaviour, leaf
 from .dialogue import CATEGORY
 
@@ -19,15 +19,10 @@ NONE_OF_THESE = "none of these"
 KNOWNO_QHAT = {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
                "description": "Fixed q-hat for the LLM's letter probabilities; overrides calibration and heads "
                               "(uncalibrated default 0.8)."}
-_WORD = re.compile(r"[a-z0-9]+")
 
 
 def task_dict(task) -> dict:
     return {"id": task.id, "title": task.title, "description": task.description}
-
-
-def _words(text: str) -> set[str]:
-    return {w.rstrip("s") for w in _WORD.findall(text.lower()) if len(w) > 2}
 
 
 def preselect(tasks: list, text: str, top_k: int | None) -> list:
@@ -35,11 +30,11 @@ def preselect(tasks: list, text: str, top_k: int | None) -> list:
     description words once; ties keep the domain's order)."""
     if not top_k or len(tasks) <= top_k:
         return tasks
-    said = _words(text)
+    said = overlap_words(text)
 
     def overlap(task) -> int:
-        names = _words(" ".join([task.title, *task.aliases]))
-        return 2 * len(said & names) + len(said & _words(task.description))
+        names = overlap_words(" ".join([task.title, *task.aliases]))
+        return 2 * len(said & names) + len(said & overlap_words(task.description))
 
     return sorted(tasks, key=overlap, reverse=True)[:top_k]
 

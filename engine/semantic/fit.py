@@ -13,11 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from .. import conformal, stats
-from ..calibrate import NONE, Example, Scorer, load_examples, targets, true_option
-from ..calibration import data_hash
 from ..domain import Domain
+from ..evaluation import stats
+from ..evaluation.fit_llm import NONE, Example, Scorer, load_examples, targets, true_option
 from ..llm.base import Backend, LLMError
+from ..runtime import conformal
+from ..runtime.calibration_data import data_hash
 from .encoder import CachedEncoder, Encoder, default_encoder
 from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
 from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds, softmax
@@ -97,7 +98,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
               exclude: set[str] = frozenset(), threshold_range: tuple[float, float] | None = None) -> FitReport:
     """Fit every head of ``tree``'s prompts on the calibration data of ``domains`` (one: the domain's own
     heads; several: a cross-domain prior, whose KNOWNO uses each domain's task texts only)."""
-    from ..session import Session
+    from ..runtime.session import Session
 
     encoder = CachedEncoder(encoder or default_encoder())
     data = [s for s in samples(domains, encoder) if s.example.id not in exclude]
@@ -228,9 +229,9 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
     """The tree itself on the domain's calibration examples, each decided by heads fitted without its fold
     (and without the LLM): the share whose reply has the example's category (and, for a clear request, runs
     its task). Answers to a proposal are left out (their plan is not in the example)."""
-    from ..calibrate import load_examples as _load
-    from ..runtime import Message
-    from ..session import Session
+    from ..evaluation.fit_llm import load_examples as _load
+    from ..runtime.context import Message
+    from ..runtime.session import Session
 
     encoder = CachedEncoder(encoder or default_encoder())
     examples, _ = _load(domain)

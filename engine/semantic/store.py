@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from ..resources import domains_dir
+from ..config.resources import domains_dir
 from .features import NEIGHBOURS, SCALARS, feature_names
 from .heads import Head
 from .knowno import TaskModel

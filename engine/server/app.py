@@ -32,11 +32,11 @@ from starlette.routing import Mount, Route, WebSocketRoute
 from starlette.staticfiles import StaticFiles
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
+from ..config.resources import DEFAULT_DOMAIN
 from ..errors import EngineError
 from ..llm.base import Backend
 from ..llm.replay import MissingRecording
-from ..resources import DEFAULT_DOMAIN
-from ..session import Session, Transcript
+from ..runtime.session import Session, Transcript
 from .events import PromptCapture, TickRecorder, plain, transcript_timeline
 from .openapi import openapi
 from .store import Record, Store
@@ -90,9 +90,9 @@ class QuietExecutor:
 # -- the tree as the page shows it -------------------------------------------------------------------
 
 def node_catalogue(tree: Any, registry: Any) -> dict[str, dict[str, Any]]:
-    """Every node of the built tree by path (subtree uses expanded as ``engine.build`` names them): type,
+    """Every node of the built tree by path (subtree uses expanded as ``engine.config.build`` names them): type,
     kind, parameters, prompt and the blackboard keys it reads and writes."""
-    from ..spec import expand
+    from ..config.spec import expand
 
     out: dict[str, dict[str, Any]] = {}
 
@@ -136,9 +136,9 @@ class TreeView:
     """A tree loaded once for the page: its spec, node catalogue and SVG."""
 
     def __init__(self, tree: str | Path | None):
-        from ..load import load_tree
+        from ..config.load import load_tree
         from ..registry import default_registry
-        from ..session import resolve_tree
+        from ..runtime.session import resolve_tree
 
         self.registry = default_registry()
         self.spec = load_tree(resolve_tree(tree), self.registry) if tree is not None else None

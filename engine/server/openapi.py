@@ -6,7 +6,7 @@ import functools
 import json
 from typing import Any
 
-from ..resources import schemas_dir
+from ..config.resources import schemas_dir
 
 
 def _error(description: str) -> dict[str, Any]:
@@ -22,7 +22,7 @@ COMMON = {"401": _error("missing or wrong API key (when the server has one)")}
 
 REPLY = {
     "type": "object",
-    "description": "The robot's answer to one message (engine.session.Reply).",
+    "description": "The robot's answer to one message (engine.runtime.session.Reply).",
     "required": ["text", "session", "turn", "message_id", "done", "trace", "notes", "calls"],
     "properties": {
         "text": {"type": "string", "description": "What the robot says."},

@@ -12,8 +12,8 @@ import os
 import sys
 from pathlib import Path
 
-from .errors import ConfigErrors, EngineError
-from .resources import DEFAULT_DOMAIN
+from ..config.resources import DEFAULT_DOMAIN
+from ..errors import ConfigErrors, EngineError
 
 
 def _print_errors(errors) -> None:
@@ -24,7 +24,7 @@ def _print_errors(errors) -> None:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    from .load import check_file, files_to_check
+    from ..config.load import check_file, files_to_check
 
     errors = []
     for path in (file for given in args.files for file in files_to_check(given)):
@@ -38,10 +38,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    from . import render
-    from .load import load_tree
-    from .registry import default_registry
-    from .session import resolve_tree
+    from .. import render
+    from ..config.load import load_tree
+    from ..registry import default_registry
+    from ..runtime.session import resolve_tree
 
     registry = default_registry()
     tree = load_tree(resolve_tree(args.tree), registry)
@@ -61,10 +61,10 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 def cmd_export(args: argparse.Namespace) -> int:
     """Write a tree as BehaviorTree.CPP v4 XML (with a TreeNodesModel for Groot2), to -o or standard output."""
-    from .interchange import export_btcpp
-    from .load import load_tree
-    from .registry import default_registry
-    from .session import resolve_tree
+    from ..config.load import load_tree
+    from ..interchange import export_btcpp
+    from ..registry import default_registry
+    from ..runtime.session import resolve_tree
 
     registry = default_registry()
     text = export_btcpp(load_tree(resolve_tree(args.tree), registry), registry)
@@ -78,9 +78,9 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_import(args: argparse.Namespace) -> int:
     """Read BehaviorTree.CPP v4 XML into tree YAML, to -o (then checked like ``validate``) or standard output."""
-    from .interchange import import_btcpp, tree_yaml
-    from .load import check_file
-    from .source import read_bytes
+    from ..config.load import check_file
+    from ..config.source import read_bytes
+    from ..interchange import import_btcpp, tree_yaml
 
     text = tree_yaml(import_btcpp(read_bytes(args.file), args.file), Path(args.file).name)
     if args.output is None:
@@ -95,7 +95,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 
 def cmd_nodes(args: argparse.Namespace) -> int:
-    from .registry import default_registry
+    from ..registry import default_registry
 
     registry = default_registry()
     if args.json:
@@ -131,14 +131,14 @@ def _manifest_json(manifest) -> dict:
 
 def cmd_catalogue(args: argparse.Namespace) -> int:
     """Print the catalogue text of a domain exactly as prompts receive it (``{{ domain.catalogue }}``)."""
-    from .domain import load_domain
+    from ..domain import load_domain
 
     print(load_domain(args.domain).catalogue())
     return 0
 
 
 def cmd_domains(args: argparse.Namespace) -> int:
-    from .domain import find_domains, load_domain
+    from ..domain import find_domains, load_domain
 
     rows = []
     for name, found in find_domains().items():
@@ -167,13 +167,13 @@ def cmd_domains(args: argparse.Namespace) -> int:
 
 
 def cmd_schema(args: argparse.Namespace) -> int:
-    from . import schema
-    from .registry import default_registry
+    from ..config import schema
+    from ..registry import default_registry
 
     data = schema.tree_schema(default_registry(plugins=False)) if args.name == "tree" else schema.load_schema(args.name)
     text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
     if args.write:
-        from .resources import schemas_dir
+        from ..config.resources import schemas_dir
         (schemas_dir() / f"{args.name}.schema.json").write_text(text, encoding="utf-8")
         print(f"wrote schemas/{args.name}.schema.json")
     else:
@@ -182,10 +182,9 @@ def cmd_schema(args: argparse.Namespace) -> int:
 
 
 def cmd_check_plan(args: argparse.Namespace) -> int:
-    from .domain import load_domain
-    from .plan import check_plan, read_plan
-
-    from .source import MAX_FILE_BYTES, read_bytes
+    from ..config.source import MAX_FILE_BYTES, read_bytes
+    from ..domain import load_domain
+    from ..domain.plan import check_plan, read_plan
 
     domain = load_domain(args.domain)
     name = "<stdin>" if args.plan == "-" else args.plan
@@ -222,18 +221,18 @@ def cmd_check_plan(args: argparse.Namespace) -> int:
 
 def _backend(args: argparse.Namespace):
     """The LLM back end the flags ask for: a model string, optionally recorded to or replayed from a cassette."""
-    from .llm.replay import RecordingLLM, ReplayLLM
+    from ..llm.replay import RecordingLLM, ReplayLLM
 
     if args.replay:
         return ReplayLLM(args.replay)
-    from .llm.provider import LiteLLM
+    from ..llm.provider import LiteLLM
 
     backend = LiteLLM(args.model, api_base=args.api_base, api_key=args.api_key, timeout=args.timeout)
     return RecordingLLM(backend, args.record) if args.record else backend
 
 
 def _session(args: argparse.Namespace, transcript: str | None):
-    from .session import Session
+    from ..runtime.session import Session
 
     return Session(args.tree, args.domain, _backend(args), transcript=transcript, budget=args.budget,
                    turn_timeout=args.turn_timeout, scorers=args.scorers)
@@ -319,7 +318,7 @@ def cmd_chat(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from .source import read
+    from ..config.source import read
 
     script = read(args.script).data or {}
     turns = script.get("turns") if isinstance(script, dict) else script
@@ -343,10 +342,10 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
-    from .calibrate import calibrate
-    from .calibration import calibration_path
-    from .domain import load_domain
-    from .session import resolve_tree
+    from ..domain import load_domain
+    from ..evaluation.fit_llm import calibrate
+    from ..runtime.calibration_data import calibration_path
+    from ..runtime.session import resolve_tree
 
     if args.prior or args.heads_only:
         return _fit_heads(args)
@@ -369,10 +368,10 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
 
 def _fit_heads(args: argparse.Namespace) -> int:
     """``calibrate --heads-only`` (a domain's own heads) and ``--prior`` (the cross-domain prior)."""
-    from .domain import find_domains, load_domain
-    from .semantic.fit import fit_heads
-    from .semantic.store import PRIOR_PATH, heads_path
-    from .session import resolve_tree
+    from ..domain import find_domains, load_domain
+    from ..runtime.session import resolve_tree
+    from ..semantic.fit import fit_heads
+    from ..semantic.store import PRIOR_PATH, heads_path
 
     tree = resolve_tree(args.tree)
     if args.prior:
@@ -394,12 +393,12 @@ def _fit_heads(args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from . import report
-    from .cases import load_cases
-    from .domain import load_domain
-    from .evaluate import evaluate, noise_sweep
-    from .load import load_tree
-    from .session import resolve_tree
+    from ..config.load import load_tree
+    from ..domain import load_domain
+    from ..evaluation import report
+    from ..evaluation.cases import load_cases
+    from ..evaluation.evaluate import evaluate, noise_sweep
+    from ..runtime.session import resolve_tree
 
     domain = load_domain(args.domain)
     cases = load_cases(domain, args.cases)
@@ -447,15 +446,15 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 def _eval_backend(args: argparse.Namespace, tree, domain):
     """One back end per tree: the oracle, a cassette per tree (DIR/TREE.json), or the model."""
-    from .llm.replay import RecordingLLM, ReplayLLM
+    from ..llm.replay import RecordingLLM, ReplayLLM
 
     if args.model == "oracle":
-        from .llm.oracle import OracleLLM
+        from ..evaluation.oracle import OracleLLM
 
         return OracleLLM(tree, domain)
     if args.replay:
         return ReplayLLM(Path(args.replay) / f"{tree.name}.json")
-    from .llm.provider import LiteLLM
+    from ..llm.provider import LiteLLM
 
     backend = LiteLLM(args.model, api_base=args.api_base, api_key=args.api_key, timeout=args.timeout)
     return RecordingLLM(backend, Path(args.record) / f"{tree.name}.json") if args.record else backend
@@ -495,7 +494,7 @@ class _Progress:
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
-    from .server.app import ServerConfig, serve
+    from ..server.app import ServerConfig, serve
 
     backend = _backend(argparse.Namespace(**{**vars(args), "api_key": args.provider_key}))
     config = ServerConfig(backend=backend, tree=args.tree, domain=args.domain, state_dir=Path(args.state_dir),
@@ -506,7 +505,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from .server.app import ServerConfig, serve
+    from ..server.app import ServerConfig, serve
 
     if not Path(args.transcript).is_file():
         raise EngineError(f"{args.transcript}: no such transcript file")
@@ -741,7 +740,7 @@ def _run(args: argparse.Namespace) -> int:
     """The command, with the engine's own warnings (a cassette repaired) printed as notes."""
     import warnings
 
-    from .llm.replay import CassetteWarning
+    from ..llm.replay import CassetteWarning
 
     with warnings.catch_warnings():
         default = warnings.showwarning

@@ -17,17 +17,17 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from .build import BuiltTree, build
-from .calibration import Calibration, attach
-from .domain import Domain, load_domain
-from .llm.base import Backend, Call, Gateway, LLMError
-from .llm.replay import MissingRecording
-from .load import load_tree
-from .registry import NodeRegistry, default_registry
-from .resources import DEFAULT_DOMAIN, trees_dir
-from .runtime import LogExecutor, Message, Runtime, Turn
+from ..config.build import BuiltTree, build
+from ..config.load import load_tree
+from ..config.resources import DEFAULT_DOMAIN, trees_dir
+from ..config.spec import TreeSpec
+from ..domain import Domain, load_domain
+from ..llm.base import Backend, Call, Gateway, LLMError
+from ..llm.replay import MissingRecording
+from ..registry import NodeRegistry, default_registry
+from .calibration_data import Calibration, attach
+from .context import LogExecutor, Message, Runtime, Turn
 from .scoring import Scorers
-from .spec import TreeSpec
 
 ERROR_REPLY = {
     "timeout": "Sorry, I'm thinking too slowly right now. Could you say that again?",
@@ -149,7 +149,7 @@ class Session:
         self.domain = domain if isinstance(domain, Domain) else load_domain(domain)
         self.domain_context = self.domain.template_context()
         if llm is None or isinstance(llm, str):
-            from .llm.provider import DEFAULT_MODEL, LiteLLM
+            from ..llm.provider import DEFAULT_MODEL, LiteLLM
 
             llm = LiteLLM(llm or DEFAULT_MODEL, api_base=api_base, api_key=api_key)
         self.gateway = Gateway(llm, budget=budget, turn_seconds=turn_timeout)
@@ -228,7 +228,7 @@ class Session:
         self.runtime.shown = state.get("shown")
 
     def _known_keys(self) -> list[str]:
-        from .check import written_keys
+        from ..config.check import written_keys
 
         return sorted(written_keys(self.tree_spec.all_nodes(), self.registry) | set(self.tree_spec.blackboard))
 
@@ -278,7 +278,7 @@ class Session:
         """Unset every blackboard plan an ``execute`` node could run that is not the plan the user was shown
         (one checked but never said because the turn failed, or left over): after a turn, nothing waits
         for a confirmation that the user has not seen."""
-        from .plan import parse_plan
+        from ..domain.plan import parse_plan
 
         for key in self._plan_keys:
             if not self._keys.exists(key):

@@ -22,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from .errors import ConfigError, ConfigErrors, brief, shorten
+from ..errors import ConfigError, ConfigErrors, brief, shorten
 
 MAX_FILE_BYTES = 1 << 20  # 1 MiB; the largest shipped file is 40 KB
 MAX_DEPTH = 64            # nesting levels of lists and mappings; shipped files reach 12

@@ -9,10 +9,11 @@ from typing import Any
 
 import yaml
 
-from .domain import Domain, parse_call
-from .errors import brief
+from ..errors import brief
+from .calls import parse_call
 from .edit import ALL
-from .simulation import Problem, flow_problems
+from .model import Domain
+from .simulation import PlanProblem, flow_problems
 
 
 @dataclass
@@ -33,7 +34,7 @@ class Plan:
 @dataclass
 class Report:
     plan: Plan
-    problems: list[Problem] = field(default_factory=list)
+    problems: list[PlanProblem] = field(default_factory=list)
 
     @property
     def valid(self) -> bool:
@@ -102,15 +103,15 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
     problems = report.problems
     if not plan.steps:
         ends = f": it ends with {' or '.join(f'{a}()' for a in domain.plan_end)}" if domain.plan_end else ""
-        problems.append(Problem(0, "the plan has no steps", "write the calls that perform the task" + ends))
+        problems.append(PlanProblem(0, "the plan has no steps", "write the calls that perform the task" + ends))
         return report
     if len(plan.steps) > domain.limits.max_steps:
-        problems.append(Problem(0, f"the plan has {len(plan.steps)} steps; at most "
+        problems.append(PlanProblem(0, f"the plan has {len(plan.steps)} steps; at most "
                                    f"{domain.limits.max_steps} are allowed"))
     calls = []
     for index, text in enumerate(plan.steps, 1):
         found = domain.check_call(text)
-        problems += [Problem(index, f"{text}: {p.message}", p.hint) for p in found]
+        problems += [PlanProblem(index, f"{text}: {p.message}", p.hint) for p in found]
         if found:
             calls.append(None)
         else:
@@ -124,7 +125,7 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
         except ValueError:
             last = None
         if last not in domain.plan_end:
-            problems.append(Problem(len(plan.steps), "the plan must end with "
+            problems.append(PlanProblem(len(plan.steps), "the plan must end with "
                                     + " or ".join(f"{a}()" for a in domain.plan_end)))
     problems.sort(key=lambda p: p.step)
     return report

@@ -10,12 +10,12 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from ..config.spec import TreeSpec
+from ..domain import Domain, parse_call
+from ..domain.plan import check_plan, parse_plan
+from ..llm.base import Backend
+from ..runtime.session import Reply, Session
 from .cases import Case, CaseTurn
-from .domain import Domain, parse_call
-from .llm.base import Backend
-from .plan import check_plan, parse_plan
-from .session import Reply, Session
-from .spec import TreeSpec
 
 ERROR_TYPES = ("hallucination", "faulty_output", "false_execution", "unnecessary_json",
                "presumptive_execution", "misclassification")
@@ -234,7 +234,7 @@ def evaluate(tree: TreeSpec, domain: Domain, backend: Backend, cases: list[Case]
 def noise_sweep(tree: TreeSpec, domain: Domain, cases: list[Case], ps: list[float], *, repetitions: int = 20,
                 seed: int = 0) -> list[tuple[float, float, float]]:
     """(p, mean case accuracy, standard deviation) over seeded repetitions of a noisy oracle."""
-    from .llm.oracle import OracleLLM
+    from .oracle import OracleLLM
 
     points = []
     for p in ps:

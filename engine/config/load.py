@@ -1,7 +1,7 @@
 """The only module that knows the phase order: read -> validate -> check -> build.
 
 Each phase collects every error it finds; for trees the next phase runs only when the previous one found
-none. Domains (``engine.domain.check_file``) also run their semantic checks on the parts that passed the
+none. Domains (``engine.domain.check_domain_file``) also run their semantic checks on the parts that passed the
 schema, so one pass shows every error.
 """
 
@@ -11,25 +11,25 @@ import os
 import re
 from pathlib import Path
 
+from ..errors import ConfigError, ConfigErrors, EngineError, did_you_mean, shorten
+from ..registry import NodeRegistry, default_registry
 from . import schema, source
 from .build import BuiltTree, Substitution, build
 from .check import check_tree
-from .errors import ConfigError, ConfigErrors, EngineError, did_you_mean, shorten
 from .prompts import PromptSet, prompt_set
-from .registry import NodeRegistry, default_registry
 from .resources import trees_dir
 from .source import pointer_join
 from .spec import TreeSpec, tree_spec
 from .subtrees import OpenTree, resolve
 
 # Top-level key -> file kind, most distinctive first (cases and calibration files also name their `domain`).
-KINDS = {"tree": "tree", "cases": "cases", "examples": "calibration", "prompts": "prompts", "domain": "domain"}
+FILE_KINDS = {"tree": "tree", "cases": "cases", "examples": "calibration", "prompts": "prompts", "domain": "domain"}
 
 
 def detect_kind(doc: source.Document) -> str | None:
     """Which kind of file a document is, from its top-level key."""
     if isinstance(doc.data, dict):
-        for key, kind in KINDS.items():
+        for key, kind in FILE_KINDS.items():
             if key in doc.data:
                 return kind
     return None
@@ -77,7 +77,7 @@ def _named_file(doc: source.Document, pointer: str, value: str, kind: str, what:
 
 
 def _open_tree(registry: NodeRegistry) -> OpenTree:
-    """How ``engine.subtrees`` opens the file of ``ref: FILE#NAME``: read and validated, not checked
+    """How ``engine.config.subtrees`` opens the file of ``ref: FILE#NAME``: read and validated, not checked
     (its subtrees are checked as instances in the using tree)."""
     def open_tree(doc: source.Document, value: str, use) -> tuple[TreeSpec | None, list[ConfigError]]:
         found, errors = _named_file(doc, pointer_join(use.pointer, "ref"), value, "tree", "tree file",
@@ -131,9 +131,9 @@ def load_and_build(path: str | Path, registry: NodeRegistry | None = None,
 def files_to_check(path: str | Path) -> list[Path]:
     """The files ``validate`` checks for one argument: a file itself; a domain folder's domain, cases and
     calibration files (those it has); a folder without a domain is kept, for ``check_file`` to report."""
-    from .calibration import DATA_FILE
-    from .cases import CASES_FILE
-    from .domain import DOMAIN_FILE
+    from ..domain import DOMAIN_FILE
+    from ..evaluation.cases import CASES_FILE
+    from ..runtime.calibration_data import DATA_FILE
 
     path = Path(path)
     if not path.is_dir() or not (path / DOMAIN_FILE).is_file():
@@ -158,7 +158,7 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
         if kind == "tree":
             return _load_tree(doc, registry or default_registry()).warnings
         elif kind == "domain":
-            from .domain import check_document
+            from ..domain import check_document
             return check_document(doc)
         elif kind == "prompts":
             errors = schema.validate(doc, "prompts")
@@ -173,7 +173,7 @@ def check_file(path: str | Path, registry: NodeRegistry | None = None) -> list[C
 def _check_against_domain(doc: source.Document, kind: str) -> list[ConfigError]:
     """Cases and calibration data name tasks, actions and items: check them against their domain (the
     ``domain.yaml`` beside the file, else the domain the file names)."""
-    from .domain import load_domain
+    from ..domain import load_domain
 
     beside = doc.path.parent / "domain.yaml"
     named = doc.data.get("domain")
@@ -184,7 +184,7 @@ def _check_against_domain(doc: source.Document, kind: str) -> list[ConfigError]:
     except (EngineError, OSError):  # a domain not installed here: only the schema can be checked
         return []
     if kind == "cases":
-        from .cases import check_cases
+        from ..evaluation.cases import check_cases
         return check_cases(doc, domain)
-    from .calibration import check_examples
+    from ..runtime.calibration_data import check_examples
     return check_examples(doc, domain)

@@ -18,9 +18,9 @@ from typing import Any
 import jinja2
 import networkx as nx
 
-from .errors import ConfigError, brief, did_you_mean
+from ..errors import ConfigError, brief, did_you_mean
+from ..registry import NodeRegistry
 from .prompts import variables
-from .registry import NodeRegistry
 from .schema import PLACEHOLDER, validate_node
 from .spec import NodeSpec, TreeSpec
 

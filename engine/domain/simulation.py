@@ -5,7 +5,7 @@ enough of it was made or is in stock) and every leftover (units of a ``plans.use
 used). ``flow_problems`` turns a run into per-step messages a user and an LLM can act on; ``makers`` and
 ``users`` say which calls make or use an item (for those messages and for the planner).
 
-Used by ``engine.plan.check_plan``, the planner, and the domain loader for every known task.
+Used by ``engine.domain.plan.check_plan``, the planner, and the domain loader for every known task.
 
 ``item_limit`` is the one definition of how much of an item one plan may hold at once (made and present,
 or taken from the stock): grounding refuses a request beyond it, the planner an edit beyond it, and
@@ -19,13 +19,14 @@ import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from .domain import PLACEHOLDER, Action, Arg, Item, allowed_items, or_list, parse_call, resolve_item_ref
+from .calls import PLACEHOLDER, Arg, parse_call
+from .model import Action, Item, allowed_items, or_list, resolve_item_ref
 
 Call = tuple[Action, Sequence[Arg]]  # an action and its (already checked) arguments
 
 
 @dataclass(frozen=True)
-class Problem:
+class PlanProblem:
     """One thing wrong with a plan: at a step (1-based; 0 for the plan as a whole), with a hint."""
 
     step: int
@@ -207,7 +208,7 @@ def template(action: Action, values: Mapping[str, Arg]) -> str:
 
 def flow_problems(texts: Sequence[str], calls: Sequence[Call | None], actions: Mapping[str, Action | None],
                   items: Mapping[str, Item], use_up: Sequence[str] = (), max_quantity: int | None = None
-                  ) -> list[Problem]:
+                  ) -> list[PlanProblem]:
     """Every order and quantity problem of a plan whose steps are ``texts`` (``calls``: their checked
     form, None for a step that failed its own checks), by step; with ``max_quantity``, also every item
     held beyond its ``item_limit``."""
@@ -218,12 +219,12 @@ def flow_problems(texts: Sequence[str], calls: Sequence[Call | None], actions: M
     for left in result.leftovers:
         problems.append(_leftover(left, texts, result, actions, items))
     for item, amount, bound, step in over_limits(result, items, actions, max_quantity) if max_quantity else ():
-        problems.append(Problem(step, f"{texts[step - 1]} brings {item} to {amount}, more than the {bound} of "
+        problems.append(PlanProblem(step, f"{texts[step - 1]} brings {item} to {amount}, more than the {bound} of "
                                       "one thing a plan may hold", "ask for fewer"))
     return sorted(problems, key=lambda p: p.step)
 
 
-def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items) -> Problem:
+def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items) -> PlanProblem:
     step, item, have = short.step, short.item, short.available
     stock = items[item].stock
     message = f"{texts[step - 1]} needs {short.needed} {item} but "
@@ -254,14 +255,14 @@ def _shortage(short: Shortage, texts: Sequence[str], result: Run, actions, items
         hint = f"nothing makes more {item}: use less of it in the steps before"
     else:
         hint = f"no action makes {item} and none is in stock: remove this step"
-    return Problem(step, message, hint)
+    return PlanProblem(step, message, hint)
 
 
 def _makes(effects: tuple[dict[str, int], dict[str, int]] | None, item: str) -> bool:
     return effects is not None and effects[1].get(item, 0) > effects[0].get(item, 0)
 
 
-def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items) -> Problem:
+def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items) -> PlanProblem:
     message = f"{texts[left.step - 1]} makes {left.item}, but "
     if left.amount == left.made:
         message += "it is left over at the end" if left.made == 1 else f"all {left.made} are left over at the end"
@@ -278,7 +279,7 @@ def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items)
         hint = f"use {'it' if left.amount == 1 else 'them'} up with {or_list(found)}, or {fewer}"
     else:
         hint = fewer
-    return Problem(left.step, message, hint)
+    return PlanProblem(left.step, message, hint)
 
 
 def _may(text: str, item: str, section: str, actions: Mapping[str, Action | None],

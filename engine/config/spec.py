@@ -7,7 +7,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-from .registry import RESERVED
+from ..registry import RESERVED
 from .source import Document, pointer_join
 
 
@@ -89,7 +89,7 @@ class TreeSpec:
     root: NodeSpec
     subtrees: dict[str, NodeSpec]
     blackboard: dict[str, BlackboardKey]
-    prompts: Any = None  # engine.prompts.PromptSet once loaded
+    prompts: Any = None  # engine.config.prompts.PromptSet once loaded
     prompts_pointer: str = "/prompts"
     description: str = ""
     warnings: list = field(default_factory=list)  # ConfigErrors of severity "warning" found while loading

@@ -18,14 +18,14 @@ import random
 import re
 from typing import Any
 
-from ..build import build
-from ..edit import Edit
+from ..config.build import build
 from ..domain import parse_call
+from ..domain.edit import Edit
+from ..domain.plan import Plan, check_plan
+from ..domain.planner import PlanError, apply_edit
+from ..llm.base import Backend, Raw
 from ..nodes.llm import expected_answer
-from ..plan import Plan, check_plan
-from ..planner import PlanError, apply_edit
 from ..registry import default_registry
-from .base import Backend, Raw
 
 _OPTION = re.compile(r"^\s*([A-Z])\) (.+?)\s*$", re.MULTILINE)
 NONE_TITLE = "none of these"

@@ -14,18 +14,20 @@ from datetime import date
 from pathlib import Path
 from typing import Any
 
-from . import conformal, stats
-from .calibration import DATA_FILE, Calibration, KnownoFit, NodeFit, check_examples, data_hash, prompt_fingerprint
-from .domain import Domain
-from .errors import ConfigErrors
-from .llm.base import Backend
-from .nodes.llm import categories, expected_answer
-from .nodes.planning import option_runs, preselect, task_dict
-from .prompts import variables
-from .runtime import Message
-from .schema import validate
-from .session import Session
-from .source import read
+from ..config.prompts import variables
+from ..config.schema import validate
+from ..config.source import read
+from ..domain import Domain
+from ..errors import ConfigErrors
+from ..llm.base import Backend
+from ..nodes.llm import categories, expected_answer
+from ..nodes.planning import option_runs, preselect, task_dict
+from ..runtime import conformal
+from ..runtime.calibration_data import (DATA_FILE, Calibration, KnownoFit, NodeFit, check_examples, data_hash,
+                                        prompt_fingerprint)
+from ..runtime.context import Message
+from ..runtime.session import Session
+from . import stats
 
 YES_NO_TYPES = ("llm_check", "confirm")
 NONE = "none"  # a KNOWNO label: the request means none of the known tasks

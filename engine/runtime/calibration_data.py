@@ -16,8 +16,8 @@ from typing import Any
 
 import yaml
 
-from .errors import ConfigError, did_you_mean
-from .prompts import PromptSet
+from ..config.prompts import PromptSet
+from ..errors import ConfigError, did_you_mean
 
 CALIBRATED_DIR = "calibrated"
 DATA_FILE = "calibration.yaml"

@@ -1,5 +1,5 @@
 """Semantic checks a schema cannot express: known types, arity, ports, prompts, names (subtree references
-are resolved, and checked, by ``engine.subtrees`` first; these checks see each use's instance)."""
+are resolved, and checked, by ``engine.config.subtrees`` first; these checks see each use's instance)."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ from collections import Counter
 
 import jinja2
 
-from .errors import ConfigError, did_you_mean
+from ..errors import ConfigError, did_you_mean
+from ..registry import NodeRegistry
 from .prompts import template_error, variables
-from .registry import NodeRegistry
 from .source import pointer_join
 from .spec import NodeSpec, TreeSpec
 

@@ -23,7 +23,7 @@ Siblings are drawn left to right in YAML order (their priority); where a subtree
 invisible clusters keep Graphviz from reordering them.
 
 Node ids are the node paths (the ones errors and traces use). A subtree's nodes get the path of the
-subtree node as prefix, exactly as ``engine.build`` names their behaviours, so two uses of one subtree
+subtree node as prefix, exactly as ``engine.config.build`` names their behaviours, so two uses of one subtree
 have distinct ids and a trace's ``{path: status}`` colours the right copy.
 """
 
@@ -36,9 +36,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .errors import EngineError
-from .registry import NodeManifest, NodeRegistry
-from .spec import NodeSpec, TreeSpec, expand
+from ..config.spec import NodeSpec, TreeSpec, expand
+from ..errors import EngineError
+from ..registry import NodeManifest, NodeRegistry
 
 FORMATS = ("dot", "svg", "png", "ascii")
 SUFFIXES = {".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png", ".txt": "ascii"}
@@ -337,7 +337,7 @@ def to_dot(tree: TreeSpec, registry: NodeRegistry, *, collapse_subtrees: bool = 
     """DOT source of a tree: deterministic, node ids are node paths.
 
     Args:
-        tree: a checked tree spec (``engine.load.load_tree``).
+        tree: a checked tree spec (``engine.config.load.load_tree``).
         registry: the registry the tree was checked with (node kinds and LLM flags).
         collapse_subtrees: draw each subtree use as one node instead of a cluster around its copy.
         status: optional ``{node path: "SUCCESS" | "FAILURE" | "RUNNING" | "INVALID"}`` (or

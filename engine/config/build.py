@@ -6,9 +6,10 @@ import fnmatch
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field
+
 import py_trees
 
-from .registry import NodeRegistry
+from ..registry import NodeRegistry
 from .spec import NodeSpec, TreeSpec, expand, rebase
 
 __all__ = ["BuildContext", "BuiltTree", "Substitution", "build", "rebase"]

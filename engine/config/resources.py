@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import cache
 from pathlib import Path
 
-_PACKAGE = Path(__file__).resolve().parent
+_PACKAGE = Path(__file__).resolve().parent.parent  # engine/ (this file is engine/config/resources.py)
 DEFAULT_DOMAIN = "kitchen"  # the shipped domain used when none is named: the one domain name the engine knows
 
 

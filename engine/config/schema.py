@@ -11,7 +11,7 @@ from jsonschema import Draft202012Validator
 from jsonschema.exceptions import ValidationError, best_match
 from referencing import Registry, Resource
 
-from .errors import ConfigError, brief, did_you_mean, shorten
+from ..errors import ConfigError, brief, did_you_mean, shorten
 from .resources import schemas_dir
 from .source import Document, pointer_join
 

@@ -8,10 +8,10 @@ import sys
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
-from .domain import Domain, Task
-from .llm.base import Gateway
-from .plan import Plan, check_plan
-from .prompts import PromptSet, render
+from ..config.prompts import PromptSet, render
+from ..domain import Domain, Task
+from ..domain.plan import Plan, check_plan
+from ..llm.base import Gateway
 from .scoring import Scorers
 
 log = logging.getLogger("bt_action")

@@ -1,4 +1,4 @@
-"""The planner: a known task plus an intended edit (``engine.edit.Edit``) -> a plan, from the actions'
+"""The planner: a known task plus an intended edit (``engine.domain.edit.Edit``) -> a plan, from the actions'
 effects. The LLM (or deterministic grounding) only says what to change; the steps are written here.
 
 - remove X: drops the steps that use X and those that use what was made from it; where a dropped step
@@ -21,13 +21,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from .domain import Action, Arg, Domain, Task, allowed_items, parse_call, resolve_item_ref
+from ..errors import EngineError, did_you_mean
+from .calls import Arg, parse_call
 from .edit import ALL, Edit
-from .errors import EngineError, did_you_mean
+from .model import Action, Domain, Task, allowed_items, resolve_item_ref
 from .plan import Plan, check_plan
 from .simulation import makers, over_limits, run, users
 
-Step = tuple[str, tuple[Arg, ...]]
+PlanStep = tuple[str, tuple[Arg, ...]]
 
 
 class PlanError(EngineError):
@@ -62,7 +63,7 @@ def apply_edit(edit: Edit, domain: Domain) -> Plan:
     return plan
 
 
-def _followed_by(first: list[Step], then: list[Step], domain: Domain) -> list[Step]:
+def _followed_by(first: list[PlanStep], then: list[PlanStep], domain: Domain) -> list[PlanStep]:
     """One plan doing ``first`` and then ``then``: ``first``'s closing steps (``plans.end_with`` actions)
     are left out where ``then`` ends the same way, so the combined plan ends once."""
     ends = set(domain.plan_end)
@@ -72,7 +73,7 @@ def _followed_by(first: list[Step], then: list[Step], domain: Domain) -> list[St
     return [*trimmed, *then]
 
 
-def text(step: Step) -> str:
+def text(step: PlanStep) -> str:
     return f"{step[0]}({', '.join(map(str, step[1]))})"
 
 
@@ -88,40 +89,40 @@ class Planner:
             raise PlanError(f"unknown task {task_id!r} ({did_you_mean(task_id, domain.tasks)})")
         self.domain = domain
         self.task: Task = domain.tasks[task_id]
-        self.base: list[Step] = [(s.action, tuple(s.args)) for s in self.task.steps]
+        self.base: list[PlanStep] = [(s.action, tuple(s.args)) for s in self.task.steps]
         self.placers = [a for a in domain.actions.values() if _placing(a)]
 
     # -- what steps do --------------------------------------------------------------------------
 
-    def effects(self, step: Step) -> tuple[dict[str, int], dict[str, int]]:
+    def effects(self, step: PlanStep) -> tuple[dict[str, int], dict[str, int]]:
         return self.domain.actions[step[0]].bind(step[1])
 
-    def net(self, step: Step) -> dict[str, int]:
+    def net(self, step: PlanStep) -> dict[str, int]:
         consumes, produces = self.effects(step)
         return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
 
-    def placement(self, step: Step) -> tuple[str, int] | None:
+    def placement(self, step: PlanStep) -> tuple[str, int] | None:
         """(item, index of its count) when the step places an item: uses it up and makes nothing."""
         spot = _placing(self.domain.actions[step[0]])
         return (str(step[1][spot[0]]), spot[1]) if spot else None
 
-    def placed(self, steps: Sequence[Step], item: str) -> int:
+    def placed(self, steps: Sequence[PlanStep], item: str) -> int:
         return sum(int(s[1][p[1]]) for s in steps if (p := self.placement(s)) and p[0] == item)
 
-    def remaining(self, steps: Sequence[Step], item: str) -> int:
+    def remaining(self, steps: Sequence[PlanStep], item: str) -> int:
         """How much of ``item`` the steps leave at the end beyond the stock (the result itself)."""
         return self.simulate(steps).stock.get(item, 0) - self.domain.items[item].stock
 
-    def amount(self, steps: Sequence[Step], item: str) -> int:
+    def amount(self, steps: Sequence[PlanStep], item: str) -> int:
         return self.placed(steps, item) or max(self.remaining(steps, item), 0)
 
-    def mentions(self, steps: Sequence[Step], item: str) -> bool:
+    def mentions(self, steps: Sequence[PlanStep], item: str) -> bool:
         return any(item in self.net(s) or item in s[1] for s in steps)
 
-    def simulate(self, steps: Sequence[Step]):
+    def simulate(self, steps: Sequence[PlanStep]):
         return run([(self.domain.actions[n], a) for n, a in steps], self.domain.items, self.domain.plan_use_up)
 
-    def form(self, steps: Sequence[Step], item: str) -> str | None:
+    def form(self, steps: Sequence[PlanStep], item: str) -> str | None:
         """The item as the steps deliver it: itself if placed or left at the end, else what a step whose
         only input is ``item`` makes of it (``raw`` -> ``prepared``), followed further the same way."""
         if self.placed(steps, item) or self.remaining(steps, item) > 0:
@@ -155,7 +156,7 @@ class Planner:
 
     # -- edits ------------------------------------------------------------------------------------
 
-    def remove(self, steps: list[Step], item: str) -> list[Step]:
+    def remove(self, steps: list[PlanStep], item: str) -> list[PlanStep]:
         if not self.mentions(steps, item):
             raise PlanError(f"{self.task.title} has no {item} to leave out")
         kept, needs = self._drop(steps, item)
@@ -166,7 +167,7 @@ class Planner:
                             "leave something else out or choose another task")
         return result
 
-    def _drop(self, steps: list[Step], item: str) -> tuple[list[Step], Step | None]:
+    def _drop(self, steps: list[PlanStep], item: str) -> tuple[list[PlanStep], PlanStep | None]:
         """The steps left without ``item`` and what was made from it (unbalanced), and the first dropped
         step that made something else from it."""
         gone, instead = {item}, {}  # instead: made item -> the item that takes its place
@@ -196,7 +197,7 @@ class Planner:
         return tuple(mapping[a] if isinstance(a, str) and a in mapping
                      and mapping[a] in allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
 
-    def swap(self, steps: list[Step], old: str, new: str) -> list[Step]:
+    def swap(self, steps: list[PlanStep], old: str, new: str) -> list[PlanStep]:
         if not self.mentions(steps, old):
             raise PlanError(f"{self.task.title} has no {old} to swap for {new}")
         form = self.form(steps, old)
@@ -214,12 +215,12 @@ class Planner:
         return self._place(kept, wanted, self.placed(steps, form), spots[0],
                            [self.domain.actions[steps[spots[0]][0]]] + self._placers_of(wanted))
 
-    def delivers(self, steps: Sequence[Step], item: str, form: str | None) -> bool:
+    def delivers(self, steps: Sequence[PlanStep], item: str, form: str | None) -> bool:
         """Whether the steps still deliver ``item`` (as ``form``, the way the task delivered it) or, for
         an item the task only used along the way, still use it."""
         return self.amount(steps, form) > 0 if form else self.mentions(steps, item)
 
-    def _swap_arguments(self, steps: list[Step], old: str, new: str) -> list[Step] | None:
+    def _swap_arguments(self, steps: list[PlanStep], old: str, new: str) -> list[PlanStep] | None:
         """``new`` wherever ``old`` is an argument the action also takes ``new`` as, and what it makes
         renamed to match downstream (None when ``old`` is nowhere such an argument)."""
         mapping, out = {old: new}, []
@@ -239,7 +240,7 @@ class Planner:
         except PlanError:
             return None
 
-    def add(self, steps: list[Step], item: str, count: int | None = None) -> list[Step]:
+    def add(self, steps: list[PlanStep], item: str, count: int | None = None) -> list[PlanStep]:
         form = self.form(steps, item)
         if form is not None:
             return self.set(steps, form, count if count is not None else self.amount(steps, form) + 1)
@@ -249,7 +250,7 @@ class Planner:
         used = [self.domain.actions[s[0]] for s in reversed(steps) if self.placement(s)]
         return self._place(steps, wanted, count or 1, len(steps) - 1, used + self._placers_of(wanted))
 
-    def _place(self, steps: list[Step], item: str, count: int, at: int, actions: list[Action]) -> list[Step]:
+    def _place(self, steps: list[PlanStep], item: str, count: int, at: int, actions: list[Action]) -> list[PlanStep]:
         """A step placing ``count`` of ``item`` at index ``at``, by the first of ``actions`` that takes it
         and leads to a balanced plan."""
         errors = []
@@ -264,7 +265,7 @@ class Planner:
                 errors.append(exc)
         raise errors[0] if errors else PlanError(f"no action places {item}")
 
-    def _defaults(self, action: Action, steps: list[Step]) -> list[Arg]:
+    def _defaults(self, action: Action, steps: list[PlanStep]) -> list[Arg]:
         """Arguments for a new step of ``action``: those of its last step in the plan (the same shelf, the
         same cup), else the first item a parameter allows, or its smallest number."""
         used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
@@ -273,7 +274,7 @@ class Planner:
         return [p.min if p.type == "number" else next(iter(allowed_items(p, self.domain.items)), p.name)
                 for p in action.params]
 
-    def set(self, steps: list[Step], item: str, count: int) -> list[Step]:
+    def set(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
         form = self.form(steps, item)
         if form is None:
             if self.mentions(steps, item):
@@ -284,7 +285,7 @@ class Planner:
             maker = max(i for i, s in enumerate(steps) if self.net(s).get(form, 0) > 0)
             return self.balance(self._resize(steps, maker, form, count - self.remaining(steps, form)))
         shares = [count // len(spots) + (1 if j < count % len(spots) else 0) for j in range(len(spots))]
-        out: list[Step] = []
+        out: list[PlanStep] = []
         for i, step in enumerate(steps):
             if i in spots:
                 share = shares[spots.index(i)]
@@ -293,14 +294,14 @@ class Planner:
                 out.append(step)
         return self.balance(out)
 
-    def scale(self, steps: list[Step], item: str, factor: float) -> list[Step]:
+    def scale(self, steps: list[PlanStep], item: str, factor: float) -> list[PlanStep]:
         form = self.form(steps, item)
         if form is None:
             raise self._fixed(item) if self.mentions(steps, item) else PlanError(f"{self.task.title} has no {item}")
         return self.set(steps, form, _round(self.amount(steps, form) * factor))
 
-    def scale_all(self, steps: list[Step], factor: float) -> list[Step]:
-        out: list[Step] = []
+    def scale_all(self, steps: list[PlanStep], factor: float) -> list[PlanStep]:
+        out: list[PlanStep] = []
         for name, args in steps:
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.type == "number"]
@@ -320,7 +321,7 @@ class Planner:
     def _fixed(self, item: str) -> PlanError:
         return PlanError(f"{self.task.title} always uses the same amount of {item}; change something else")
 
-    def check_totals(self, steps: Sequence[Step]) -> None:
+    def check_totals(self, steps: Sequence[PlanStep]) -> None:
         """Raise ``PlanError`` for an item held beyond ``simulation.item_limit`` (the checker's definition)."""
         domain = self.domain
         for item, amount, limit, _ in over_limits(self.simulate(steps), domain.items, domain.actions,
@@ -329,7 +330,7 @@ class Planner:
 
     # -- quantities --------------------------------------------------------------------------------
 
-    def _sized(self, step: Step, index: int, count: int) -> list[Step]:
+    def _sized(self, step: PlanStep, index: int, count: int) -> list[PlanStep]:
         """``step`` with its number argument ``index`` set to ``count``, split over several steps where
         ``count`` is beyond the parameter's maximum."""
         param = self.domain.actions[step[0]].params[index]
@@ -340,7 +341,7 @@ class Planner:
             count -= part
         return out
 
-    def _resize(self, steps: list[Step], index: int, item: str, delta: int) -> list[Step]:
+    def _resize(self, steps: list[PlanStep], index: int, item: str, delta: int) -> list[PlanStep]:
         """Make ``delta`` more (or fewer) of ``item`` at step ``index`` (which makes it)."""
         name, args = steps[index]
         action = self.domain.actions[name]
@@ -358,7 +359,7 @@ class Planner:
             return steps[:index] + steps[index + 1:]
         return steps[:index] + self._sized(steps[index], k, count) + steps[index + 1:]
 
-    def balance(self, steps: list[Step]) -> list[Step]:
+    def balance(self, steps: list[PlanStep]) -> list[PlanStep]:
         """``steps`` with every shortage and leftover of the simulation resolved."""
         for _ in range(8 * len(steps) + 40):
             result = self.simulate(steps)
@@ -372,7 +373,7 @@ class Planner:
                 return steps
         raise PlanError(f"the quantities of {self.task.title} do not settle after this edit")
 
-    def _more(self, steps: list[Step], index: int, item: str, deficit: int) -> list[Step]:
+    def _more(self, steps: list[PlanStep], index: int, item: str, deficit: int) -> list[PlanStep]:
         """Make ``deficit`` more of ``item`` before step ``index``: by the last step that makes it, or a
         new step (only for what a plan must use up: made goods, fetched tools)."""
         for i in range(index - 1, -1, -1):
@@ -388,7 +389,7 @@ class Planner:
         raise PlanError(f"this would need {total} {item} and there {'is' if spec.stock == 1 else 'are'} only "
                         f"{spec.stock} in stock; ask for less")
 
-    def _maker(self, item: str) -> Step | None:
+    def _maker(self, item: str) -> PlanStep | None:
         """A step making one (or the least) of ``item``, with every item argument fixed."""
         for action, values in makers(item, self.domain.actions, self.domain.items):
             args: list[Arg] = []
@@ -462,5 +463,5 @@ def edit_problems(plan: Plan, edit: Edit, domain: Domain) -> list[str]:
     return problems
 
 
-def _made(planner: Planner, steps: Sequence[Step], item: str) -> int:
+def _made(planner: Planner, steps: Sequence[PlanStep], item: str) -> int:
     return sum(max(planner.net(s).get(item, 0), 0) for s in steps)

@@ -16,7 +16,7 @@ from jinja2 import meta, nodes
 from jinja2.exceptions import SecurityError
 from jinja2.sandbox import ImmutableSandboxedEnvironment
 
-from .errors import ConfigError, EngineError, brief, shorten
+from ..errors import ConfigError, EngineError, brief, shorten
 from .source import Document, pointer_join
 
 ANSWERS = ("yes_no", "letter", "text", "json")

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from .calibration import Attached
+from ..domain import Domain
+from .calibration_data import Attached
 from .conformal import UNCALIBRATED_QHAT
-from .domain import Domain
 
 MODES = ("auto", "llm")
 UNCALIBRATED_SINGLETON = 0.5  # an uncalibrated LLM's KNOWNO runs a task only at P >= this
@@ -59,7 +59,7 @@ class Scorers:
 
     def _load_heads(self) -> None:
         try:
-            from .semantic.store import PRIOR_PATH, HeadSet, heads_path
+            from ..semantic.store import PRIOR_PATH, HeadSet, heads_path
         except ImportError:  # pragma: no cover - ./setup.sh installs the semantic extra
             self.warnings.append("the semantic layer is not installed (pip install 'bt-action[semantic]'): "
                                  "the LLM decides alone")
@@ -93,8 +93,8 @@ class Scorers:
     # -- the situation ---------------------------------------------------------------------------
 
     def _situation(self, runtime: Any, heads: Any = None):
-        from .semantic.encoder import default_encoder
-        from .semantic.features import Situation, embeddings, featurize, neighbours
+        from ..semantic.encoder import default_encoder
+        from ..semantic.features import Situation, embeddings, featurize, neighbours
 
         conversation = runtime.conversation()
         heads = heads or self.heads
@@ -118,7 +118,7 @@ class Scorers:
     def _bank(self, encoder: Any):
         """The domain's labelled calibration requests, embedded (for the neighbour features)."""
         if self._bank_cache is None:
-            from .calibrate import load_examples
+            from ..evaluation.fit_llm import load_examples
 
             examples, _ = load_examples(self.domain)
             self._bank_cache = (encoder.embed([e.user for e in examples]), [e.category for e in examples])
@@ -168,8 +168,8 @@ class Scorers:
 
     def intent(self, runtime: Any) -> Evidence | None:
         """An answer to a proposal that reads as a plain yes or no (grounding of the reply, no model)."""
-        from .grounding import ground
-        from .semantic.intent import read_intent
+        from ..grounding import ground
+        from ..semantic.intent import read_intent
 
         text = runtime.conversation().user_input
         g = ground(text, self.domain)
@@ -209,8 +209,8 @@ class Scorers:
         fitted, heads = self._knowno_head(prompt)
         if fitted is None:
             return None
-        from .semantic.encoder import default_encoder
-        from .semantic.features import domain_texts
+        from ..semantic.encoder import default_encoder
+        from ..semantic.features import domain_texts
 
         referent = self._bare_reply(runtime)
         if referent is not False:  # "yes" / "that one": the task it refers to, or none
@@ -240,7 +240,7 @@ class Scorers:
 
     def _bare_reply(self, runtime: Any) -> str | None | bool:
         """See :func:`engine.semantic.intent.referent`."""
-        from .semantic.intent import referent
+        from ..semantic.intent import referent
 
         conversation = runtime.conversation()
         return referent(conversation.user_input, conversation.previous_robot, self.domain)

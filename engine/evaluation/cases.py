@@ -6,10 +6,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .domain import Domain
-from .errors import ConfigError, ConfigErrors, did_you_mean
-from .schema import validate
-from .source import Document, read
+from ..config.schema import validate
+from ..config.source import Document, read
+from ..domain import Domain
+from ..errors import ConfigError, ConfigErrors, did_you_mean
 
 CASES_FILE = "cases.yaml"
 
@@ -86,7 +86,7 @@ def check_cases(doc: Document, domain: Domain) -> list[ConfigError]:
                                             did_you_mean(task, domain.tasks)))
             example = (expect.get("plan") or {}).get("example")
             if example:
-                from .plan import Plan, check_plan
+                from ..domain.plan import Plan, check_plan
 
                 errors += [doc.error(f"{where}/plan/example", f"the example plan is wrong: {problem}",
                                      "fix the example (see `bt-action check-plan`)")

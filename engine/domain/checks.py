@@ -1,0 +1,320 @@
+"""A domain document's semantic checks: what its JSON Schema cannot check (references between sections,
+bounds, words claimed twice, every known task's steps, simulated), each error positioned, with a hint."""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from typing import Any
+
+from ..config.schema import validate
+from ..config.source import Document, pointer_join
+from ..errors import ConfigError, did_you_mean
+from .calls import PLACEHOLDER, Arg, parse_call
+from .model import (Action, Item, Limits, Param, allowed_items, build_action, build_item, build_param, check_call,
+                    limits_of, mapping, name_key, or_list, resolve_item_ref, strings)
+
+
+def check_domain(doc: Document) -> list[ConfigError]:
+    """Everything the schema cannot check, each error positioned and with a hint where one helps.
+
+    Safe to run on data that failed the schema: malformed parts are skipped, not reported twice.
+    """
+    data = doc.data
+    if not isinstance(data, dict):
+        return []
+    errors: list[ConfigError] = []
+    kinds = mapping(data.get("item_kinds"))
+    raw_items = mapping(data.get("items"))
+    items = {name: build_item(name, raw) for name, raw in raw_items.items()}
+    raw_actions = mapping(data.get("actions"))
+    actions = {name: build_action(name, raw) for name, raw in raw_actions.items()}
+    limits = limits_of(data)
+
+    errors += _check_items(doc, raw_items, items, kinds)
+    unsound = {name for name, raw in raw_items.items() if not _sound_stock(raw)}
+    for name, raw in raw_actions.items():
+        found = _check_action(doc, pointer_join("/actions", name), raw, items, kinds, limits)
+        errors += found
+        if found or actions[name] is None or not _sound_effects(actions[name]):
+            unsound.add(name)
+
+    end_with: list[str] = []
+    raw_end = mapping(data.get("plans")).get("end_with")
+    if isinstance(raw_end, list):
+        for index, action in enumerate(raw_end):
+            if not isinstance(action, str):
+                continue
+            if action in actions:
+                end_with.append(action)
+            else:
+                errors.append(doc.error(f"/plans/end_with/{index}", f"unknown action {action!r}",
+                                        did_you_mean(action, actions)))
+        if len(end_with) != len(raw_end):
+            end_with = []  # do not judge tasks' endings against a broken rule
+    use_up = mapping(data.get("plans")).get("use_up")
+    for index, kind in enumerate(use_up if isinstance(use_up, list) else []):
+        if isinstance(kind, str) and kind not in kinds:
+            errors.append(doc.error(f"/plans/use_up/{index}", f"unknown item kind {kind!r}",
+                                    did_you_mean(kind, kinds)))
+
+    # Steps are checked against what is left once the errors above are set aside, so that one mistake
+    # in an action or an item is not reported again at every step that uses it.
+    usable_items = {name: item if item.kind in kinds else replace(item, kind=None)
+                    for name, item in items.items()}
+    usable_actions = {name: _usable(action, kinds, items) for name, action in actions.items()}
+    known_use_up = tuple(kind for kind in strings(use_up) if kind in kinds)
+    simulate = Simulation(usable_actions, usable_items, known_use_up, unsound)
+    errors += _check_tasks(doc, mapping(data.get("tasks")), usable_actions, usable_items, limits,
+                           end_with, simulate)
+    return errors
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """What a known task is simulated against at load time; ``unsound`` names the items and actions whose
+    data is wrong (already reported), so that tasks using them are not simulated at all."""
+
+    actions: Mapping[str, Action | None]
+    items: Mapping[str, Item]
+    use_up: tuple[str, ...]
+    unsound: set[str]
+
+    def errors(self, doc: Document, base: str, texts: list[str]) -> list[ConfigError]:
+        calls = [parse_call(text) for text in texts]
+        if any(name in self.unsound or any(i in self.unsound for i in self._items(name, args))
+               for name, args in calls):
+            return []
+        from .simulation import flow_problems
+
+        problems = flow_problems(texts, [(self.actions[n], a) for n, a in calls], self.actions, self.items,
+                                 self.use_up)
+        return [doc.error(f"{base}/steps/{p.step - 1}", p.message, p.hint) for p in problems]
+
+    def _items(self, name: str, args: list[Arg]) -> set[str]:
+        consumes, produces = self.actions[name].bind(args)
+        return set(consumes) | set(produces)
+
+
+def _sound_stock(raw: Any) -> bool:
+    stock = mapping(raw).get("stock", 0)
+    return isinstance(stock, int) and not isinstance(stock, bool) and stock >= 0
+
+
+def _sound_effects(action: Action) -> bool:
+    """Every effect quantity is a whole number of at least 1 or names a number parameter."""
+    numbers = {p.name for p in action.params if p.type == "number"}
+    return all((isinstance(q, int) and not isinstance(q, bool) and q >= 1)
+               or (isinstance(q, str) and q.startswith("$") and q[1:] in numbers)
+               for effects in (action.consumes, action.produces) for q in effects.values())
+
+
+def _usable(action: Action | None, kinds: Mapping[str, str], items: Mapping[str, Item]
+            ) -> Action | None:
+    """``action`` without the restrictions that are themselves wrong (already reported)."""
+    if action is None:
+        return None
+    params = []
+    for param in action.params:
+        if any(kind not in kinds for kind in param.kinds):
+            param = replace(param, kinds=())
+        if any(item not in items for item in param.one_of):
+            param = replace(param, one_of=())
+        if param.min is not None and param.max is not None and param.min > param.max:
+            param = replace(param, min=None, max=None)
+        params.append(param)
+    return replace(action, params=tuple(params))
+
+
+def _check_items(doc: Document, raw_items: dict, items: dict[str, Item], kinds: dict
+                 ) -> list[ConfigError]:
+    errors = []
+    owners = {name_key(name): name for name in items}
+    for name, item in items.items():
+        base = pointer_join("/items", name)
+        if item.kind is not None and item.kind not in kinds:
+            errors.append(doc.error(f"{base}/kind", f"unknown item kind {item.kind!r}",
+                                    did_you_mean(item.kind, kinds)))
+        errors += _claim_words(doc, f"{base}/synonyms", mapping(raw_items.get(name)).get("synonyms"), name, owners,
+                               "synonym {word!r} already names item {owner!r}", "a word may name only one item")
+    return errors
+
+
+def _claim_words(doc: Document, pointer: str, words: Any, claimant: str, owners: dict[str, str],
+                 message: str, hint: str) -> list[ConfigError]:
+    """Claim each word for ``claimant``; a word another owner already has is an error at its position."""
+    errors = []
+    for index, word in enumerate(words if isinstance(words, list) else []):
+        if not isinstance(word, str):
+            continue
+        owner = owners.setdefault(name_key(word), claimant)
+        if owner != claimant:
+            errors.append(doc.error(f"{pointer}/{index}", message.format(word=word, owner=owner), hint))
+    return errors
+
+
+def _check_action(doc: Document, base: str, raw: Any, items: dict[str, Item], kinds: dict,
+                  limits: Limits) -> list[ConfigError]:
+    if not isinstance(raw, dict):
+        return []
+    errors = []
+    params: dict[str, Param] = {}
+    opaque: set[str] = set()  # parameters too malformed to check (the schema reports them)
+    raw_params = raw.get("params", [])
+    for index, raw_param in enumerate(raw_params if isinstance(raw_params, list) else []):
+        param = build_param(raw_param)
+        if param is None:
+            if isinstance(raw_param, dict) and isinstance(raw_param.get("name"), str):
+                opaque.add(raw_param["name"])
+            continue
+        where = f"{base}/params/{index}"
+        if param.name in params:
+            errors.append(doc.error(f"{where}/name", f"duplicate parameter {param.name!r}",
+                                    "give each parameter its own name"))
+        params.setdefault(param.name, param)
+        errors += _check_param(doc, where, raw_param, param, items, kinds, limits)
+
+    for section in ("consumes", "produces"):
+        effects = raw.get(section)
+        for key, quantity in (effects.items() if isinstance(effects, dict) else []):
+            where = pointer_join(f"{base}/{section}", key)
+            errors += _check_effect(doc, where, str(key), quantity, params, opaque, items)
+    return errors
+
+
+def _check_param(doc: Document, where: str, raw: dict, param: Param, items: dict[str, Item],
+                 kinds: dict, limits: Limits) -> list[ConfigError]:
+    errors = []
+    if param.type == "number":
+        for key in ("kinds", "one_of"):
+            if key in raw:
+                errors.append(doc.error(f"{where}/{key}", f"'{key}' applies only to item parameters",
+                                        "remove it", key=True))
+        if param.min is not None and param.max is not None and param.min > param.max:
+            errors.append(doc.error(f"{where}/min", f"min {param.min} is greater than max {param.max}",
+                                    "swap them"))
+        if param.max is not None and param.max > limits.max_quantity:
+            errors.append(doc.error(f"{where}/max",
+                                    f"max {param.max} exceeds limits.max_quantity ({limits.max_quantity})",
+                                    "lower max or raise limits.max_quantity"))
+        return errors
+    for key in ("min", "max"):
+        if key in raw:
+            errors.append(doc.error(f"{where}/{key}", f"'{key}' applies only to number parameters",
+                                    "remove it", key=True))
+    if "kinds" in raw and "one_of" in raw:
+        errors.append(doc.error(f"{where}/one_of", "give either 'kinds' or 'one_of', not both",
+                                "one_of lists the items themselves", key=True))
+    for key, known, what in (("kinds", kinds, "item kind"), ("one_of", items, "item")):
+        values = raw.get(key)
+        for index, value in enumerate(values if isinstance(values, list) else []):
+            if isinstance(value, str) and value not in known:
+                errors.append(doc.error(f"{where}/{key}/{index}", f"unknown {what} {value!r}",
+                                        did_you_mean(value, known)))
+    return errors
+
+
+def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: dict[str, Param],
+                  opaque: set[str], items: dict[str, Item]) -> list[ConfigError]:
+    errors = []
+    refs = [key[1:]] if key.startswith("$") and not key.startswith("${") else PLACEHOLDER.findall(key)
+    bad = False
+    for ref in refs:
+        if ref in opaque:
+            bad = True
+        elif ref not in params:
+            hint = did_you_mean(f"${ref}", [f"${p}" for p, v in params.items() if v.type == "item"])
+            errors.append(doc.error(where, f"unknown parameter '${ref}'", hint, key=True))
+            bad = True
+        elif params[ref].type != "item":
+            errors.append(doc.error(where, f"'${ref}' is a number parameter; an effect's key must name "
+                                           "an item", "use the parameter as the quantity instead",
+                                    key=True))
+            bad = True
+    if not refs:
+        if key not in items:
+            errors.append(doc.error(where, f"unknown item {key!r}", did_you_mean(key, items), key=True))
+    elif not bad and "${" in key:
+        choices = [allowed_items(params[ref], items) for ref in refs]
+        for combo in itertools.product(*choices):
+            values = dict(zip(refs, combo))
+            name = resolve_item_ref(key, values)
+            if name not in items:
+                given = ", ".join(f"{r} is {v!r}" for r, v in values.items())
+                errors.append(doc.error(where, f"{key!r} names unknown item {name!r} when {given}",
+                                        "restrict the parameter with one_of or kinds, or add the item",
+                                        key=True))
+                break
+
+    if isinstance(quantity, str) and quantity.startswith("$"):
+        ref = quantity[1:]
+        if ref in opaque:
+            pass
+        elif ref not in params:
+            hint = did_you_mean(quantity, [f"${p}" for p, v in params.items() if v.type == "number"])
+            errors.append(doc.error(where, f"unknown parameter {quantity!r}", hint))
+        elif params[ref].type != "number":
+            errors.append(doc.error(where, f"{quantity!r} is an item parameter; a quantity must be a "
+                                           "number or a number parameter"))
+    return errors
+
+
+def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
+                 items: dict[str, Item], limits: Limits, end_with: list[str],
+                 simulate: Simulation) -> list[ConfigError]:
+    errors = []
+    owners: dict[str, str] = {}
+    for task_id, raw in tasks.items():
+        title = mapping(raw).get("title")
+        if isinstance(title, str):
+            owner = owners.setdefault(name_key(title), task_id)
+            if owner != task_id:
+                errors.append(doc.error(pointer_join(pointer_join("/tasks", task_id), "title"),
+                                        f"title {title!r} is already used by task {owner!r}",
+                                        "each task needs its own title"))
+    for task_id, raw in tasks.items():
+        if not isinstance(raw, dict):
+            continue
+        base = pointer_join("/tasks", task_id)
+        errors += _claim_words(doc, f"{base}/aliases", raw.get("aliases"), task_id, owners,
+                               "alias {word!r} is already used by task {owner!r}", "an alias may name only one task")
+        steps = raw.get("steps")
+        if not isinstance(steps, list):
+            continue
+        if not steps:
+            errors.append(doc.error(f"{base}/steps", f"task {task_id!r} has no steps",
+                                    "add the calls that perform it"))
+            continue
+        if len(steps) > limits.max_steps:
+            errors.append(doc.error(f"{base}/steps",
+                                    f"task {task_id!r} has {len(steps)} steps; limits.max_steps is "
+                                    f"{limits.max_steps}", "shorten it or raise limits.max_steps"))
+        last = None
+        clean = True
+        for index, text in enumerate(steps):
+            if not isinstance(text, str):
+                clean = False
+                continue
+            name, _, problems = check_call(text, actions, items)
+            last = name
+            clean = clean and not problems and actions.get(name) is not None
+            for problem in problems:
+                errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
+        if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:
+            errors.append(doc.error(f"{base}/steps/{len(steps) - 1}",
+                                    f"a task must end with {or_list(end_with)}, not {last!r}",
+                                    "add a final step calling " + or_list(end_with)))
+        if clean:
+            errors += simulate.errors(doc, base, steps)
+    return errors
+
+
+# --------------------------------------------------------------------------------------------------
+# Files and loading
+
+
+def check_document(doc: Document) -> list[ConfigError]:
+    """Every error in a domain document already read: schema, then semantic checks."""
+    errors = validate(doc, "domain") + check_domain(doc)
+    return sorted(set(errors), key=ConfigError.sort_key)

@@ -1,0 +1,72 @@
+"""Loading a domain file: read (positions), validate (JSON Schema), the semantic checks, and only then the
+frozen model."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..config.source import Document, pointer_join, read
+from ..errors import ConfigError, ConfigErrors
+from .calls import parse_call
+from .checks import check_document
+from .find import domain_file, resolve_domain
+from .model import Domain, Persona, Step, Task, build_action, build_item, limits_of, mapping
+
+
+def _load(path: str | Path) -> tuple[Document | None, list[ConfigError]]:
+    try:
+        doc = read(domain_file(path))
+    except ConfigErrors as exc:
+        return None, list(exc.errors)
+    if not isinstance(doc.data, dict) or "domain" not in doc.data:  # not a domain: show nothing of it
+        return doc, [doc.error("", "not a domain file: it has no top-level 'domain' key",
+                               "a domain file starts with `domain: NAME`")]
+    return doc, check_document(doc)
+
+
+
+def check_domain_file(path: str | Path) -> list[ConfigError]:
+    """Every error in a domain file (or folder): read, schema, semantic checks. Never raises for them."""
+    return _load(path)[1]
+
+
+def load_domain(path: str | Path) -> Domain:
+    """Load a domain from a ``domain.yaml``, a folder holding one, or a shipped domain's name.
+
+    Raises ``ConfigErrors`` with every problem found.
+    """
+    doc, errors = _load(resolve_domain(path))
+    if errors or doc is None:
+        raise ConfigErrors(errors)
+    return _build(doc)
+
+
+def _build(doc: Document) -> Domain:
+    data = doc.data
+    persona = data["persona"]
+    items = {name: build_item(name, raw) for name, raw in data["items"].items()}
+    actions = {name: build_action(name, raw) for name, raw in data["actions"].items()}
+    tasks = {}
+    for task_id, raw in data["tasks"].items():
+        base = pointer_join("/tasks", task_id)
+        steps = []
+        for index, text in enumerate(raw["steps"]):
+            name, args = parse_call(text)
+            steps.append(Step(text, name, tuple(args), f"{base}/steps/{index}"))
+        tasks[task_id] = Task(task_id, raw["title"], tuple(raw.get("aliases", ())), raw["description"],
+                              tuple(steps))
+    return Domain(
+        name=data["domain"],
+        title=data["title"],
+        persona=Persona(persona["name"], persona["role"], persona["greeting"]),
+        limits=limits_of(data),
+        plan_end=tuple(mapping(data.get("plans")).get("end_with", ())),
+        plan_use_up=tuple(mapping(data.get("plans")).get("use_up", ())),
+        vague_words=tuple(data.get("vague_words", ())),
+        item_kinds=dict(data["item_kinds"]),
+        items=items,
+        actions=actions,
+        tasks=tasks,
+        path=doc.path,
+    )
+

@@ -1,0 +1,354 @@
+"""The domain model: the robot's persona, items, actions (typed parameters and effects) and known tasks, as
+frozen dataclasses; checking one call against them; building them from plain data.
+
+Nothing here knows about any particular domain.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import did_you_mean
+from .calls import PLACEHOLDER, Arg, CallProblem, parse_call
+
+DEFAULT_MAX_QUANTITY = 10
+DEFAULT_MAX_STEPS = 30
+
+
+# --------------------------------------------------------------------------------------------------
+# The model
+
+
+@dataclass(frozen=True)
+class Persona:
+    name: str
+    role: str
+    greeting: str
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_quantity: int = DEFAULT_MAX_QUANTITY
+    max_steps: int = DEFAULT_MAX_STEPS
+
+
+@dataclass(frozen=True)
+class Item:
+    name: str
+    kind: str
+    description: str
+    synonyms: tuple[str, ...] = ()
+    stock: int = 0
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    type: str  # "number" or "item"
+    min: int | None = None
+    max: int | None = None
+    kinds: tuple[str, ...] = ()
+    one_of: tuple[str, ...] = ()
+    description: str = ""
+
+    def describe(self) -> str:
+        """The type as shown in signatures: ``number 1..6``, ``item``, ``item of kind a|b``, ``one of x|y``."""
+        if self.type == "number":
+            return f"number {self.min}..{self.max}"
+        if self.one_of:
+            return "one of " + "|".join(self.one_of)
+        if self.kinds:
+            return "item of kind " + "|".join(self.kinds)
+        return "item"
+
+
+Effects = Mapping[str, int | str]
+
+
+@dataclass(frozen=True)
+class Action:
+    name: str
+    description: str
+    params: tuple[Param, ...]
+    consumes: Effects = field(default_factory=dict, hash=False)
+    produces: Effects = field(default_factory=dict, hash=False)
+
+    @property
+    def signature(self) -> str:
+        """E.g. ``make_item(count: number 1..6)``."""
+        return f"{self.name}({self.params_text})"
+
+    @property
+    def params_text(self) -> str:
+        return ", ".join(f"{p.name}: {p.describe()}" for p in self.params)
+
+    def bind(self, args: Iterable[Arg]) -> tuple[dict[str, int], dict[str, int]]:
+        """What a call with these (already checked) arguments consumes and produces: item -> quantity.
+
+        ``$param`` keys and ``${param}`` templates become item names, ``$param`` quantities numbers;
+        keys that end up naming the same item add up.
+        """
+        values = {p.name: a for p, a in zip(self.params, args)}
+        return _bind(self.consumes, values), _bind(self.produces, values)
+
+
+def _bind(effects: Effects, values: Mapping[str, Arg]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for key, quantity in effects.items():
+        item = resolve_item_ref(key, values)
+        amount = quantity if isinstance(quantity, int) else int(values[quantity[1:]])
+        out[item] = out.get(item, 0) + amount
+    return out
+
+
+def resolve_item_ref(key: str, values: Mapping[str, Arg]) -> str:
+    """An effect key (``water``, ``$item``, ``${flavour}_tea``) with parameter values substituted."""
+    if key.startswith("$") and not key.startswith("${"):
+        return str(values[key[1:]])
+    return PLACEHOLDER.sub(lambda m: str(values[m.group(1)]), key)
+
+
+@dataclass(frozen=True)
+class Step:
+    text: str
+    action: str
+    args: tuple[Arg, ...]
+    pointer: str
+
+
+@dataclass(frozen=True)
+class Task:
+    id: str
+    title: str
+    aliases: tuple[str, ...]
+    description: str
+    steps: tuple[Step, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class Domain:
+    name: str
+    title: str
+    persona: Persona
+    limits: Limits
+    plan_end: tuple[str, ...]
+    item_kinds: Mapping[str, str]
+    items: Mapping[str, Item]
+    actions: Mapping[str, Action]
+    tasks: Mapping[str, Task]
+    path: Path | None = None
+    plan_use_up: tuple[str, ...] = ()  # item kinds a plan must not leave over (plans.use_up)
+    vague_words: tuple[str, ...] = ()  # words for a kind of thing ("snack"): a request naming one is vague
+
+    # -- lookups --------------------------------------------------------------------------------
+
+    def lookup_item(self, word: str) -> Item | None:
+        """The item called ``word``: its name, its name with spaces, or one of its synonyms."""
+        if word in self.items:
+            return self.items[word]
+        name = synonym_index(self.items.values()).get(name_key(word))
+        return self.items[name] if name else None
+
+    def find_task(self, text: str) -> Task | None:
+        """The task whose id, title or alias is ``text`` (case and spacing ignored)."""
+        wanted = name_key(text)
+        for task in self.tasks.values():
+            if wanted in {name_key(task.id), name_key(task.title), *map(name_key, task.aliases)}:
+                return task
+        return None
+
+    def check_call(self, text: str) -> list[CallProblem]:
+        """What is wrong with one call (parse, action, argument count, types, bounds, items, kinds)."""
+        return check_call(text, self.actions, self.items)[2]
+
+    # -- prompts --------------------------------------------------------------------------------
+
+    def template_context(self) -> dict[str, Any]:
+        """What prompt templates see as ``domain``."""
+        return {
+            "name": self.name,
+            "title": self.title,
+            "persona": {"name": self.persona.name, "role": self.persona.role,
+                        "greeting": self.persona.greeting},
+            "limits": {"max_quantity": self.limits.max_quantity, "max_steps": self.limits.max_steps},
+            "end_with": list(self.plan_end),
+            "item_kinds": dict(self.item_kinds),
+            "tasks": [{"id": t.id, "title": t.title, "description": t.description,
+                       "aliases": list(t.aliases), "steps": [s.text for s in t.steps]}
+                      for t in self.tasks.values()],
+            "actions": [{"name": a.name, "signature": a.signature, "description": a.description}
+                        for a in self.actions.values()],
+            "items": [{"name": i.name, "kind": i.kind, "description": i.description}
+                      for i in self.items.values()],
+            "catalogue": self.catalogue(),
+        }
+
+    def catalogue(self) -> str:
+        """A compact, deterministic listing of the tasks, actions and items (a prompt's static prefix)."""
+        lines = ["Known tasks:"]
+        lines += [f"{n}. {t.title}: {t.description}" for n, t in enumerate(self.tasks.values(), 1)]
+        lines += ["", "Actions:"]
+        lines += [f"- {a.signature}: {a.description}" for a in self.actions.values()]
+        lines += ["", "Items:"]
+        lines += [f"- {i.name} ({i.kind})" for i in self.items.values()]
+        return "\n".join(lines)
+
+
+def name_key(text: str) -> str:
+    """How the domain compares names (item names and synonyms, task ids, titles and aliases): case,
+    underscores and spacing ignored. Grounding tokenises requests with ``engine.grounding.words``."""
+    return " ".join(str(text).replace("_", " ").lower().split())
+
+
+def synonym_index(items: Iterable[Item]) -> dict[str, str]:
+    index: dict[str, str] = {}
+    for item in items:
+        index.setdefault(name_key(item.name), item.name)
+        for word in item.synonyms:
+            index.setdefault(name_key(word), item.name)
+    return index
+
+
+# --------------------------------------------------------------------------------------------------
+# Checking a call against (possibly provisional) actions and items
+
+
+def check_call(text: Any, actions: Mapping[str, Action | None], items: Mapping[str, Item]
+                ) -> tuple[str | None, list[Arg], list[CallProblem]]:
+    """Parse and check one call. An action mapped to ``None`` is known but malformed: not checked."""
+    try:
+        name, args = parse_call(text)
+    except ValueError as exc:
+        return None, [], [CallProblem(f"cannot parse {text!r}: {exc}",
+                                  "write each step as a call: action(arg, arg)")]
+    if name not in actions:
+        return name, args, [CallProblem(f"unknown action {name!r}", did_you_mean(name, actions))]
+    action = actions[name]
+    if action is None:
+        return name, args, []
+    if len(args) != len(action.params):
+        count = len(action.params)
+        if count == 0:
+            takes = "takes no arguments"
+        else:
+            takes = f"takes {count} argument{'s' if count != 1 else ''} ({action.params_text})"
+        return name, args, [CallProblem(f"{name} {takes}, got {len(args)}")]
+    problems = [p for param, arg in zip(action.params, args)
+                if (p := _check_arg(name, param, arg, items)) is not None]
+    return name, args, problems
+
+
+def _check_arg(action: str, param: Param, arg: Arg, items: Mapping[str, Item]) -> CallProblem | None:
+    where = f"{action}: {param.name}"
+    if param.type == "number":
+        if isinstance(arg, str):
+            return CallProblem(f"{where} must be a number, got {arg!r}")
+        if isinstance(arg, float):
+            return CallProblem(f"{where} must be a whole number, got {arg}", _bounds_hint(param))
+        if (param.min is not None and arg < param.min) or (param.max is not None and arg > param.max):
+            return CallProblem(f"{where} must be between {param.min} and {param.max}, got {arg}")
+        return None
+    if not isinstance(arg, str):
+        return CallProblem(f"{where} must be an item, got {arg}")
+    if arg not in items:
+        named = synonym_index(items.values()).get(name_key(arg))
+        hint = f"did you mean '{named}'?" if named else did_you_mean(arg, items)
+        return CallProblem(f"unknown item {arg!r}", hint)
+    if param.one_of and arg not in param.one_of:
+        return CallProblem(f"{where} must be one of {or_list(param.one_of)}, got {arg!r}",
+                       close_hint(arg, param.one_of))
+    kind = items[arg].kind
+    if param.kinds and kind is not None and kind not in param.kinds:
+        allowed = [i.name for i in items.values() if i.kind in param.kinds]
+        return CallProblem(f"{where} must be an item of kind {or_list(param.kinds)}, got {arg!r} ({kind})",
+                       close_hint(arg, allowed))
+    return None
+
+
+def _bounds_hint(param: Param) -> str:
+    if param.min is None or param.max is None:
+        return ""
+    return f"use a whole number from {param.min} to {param.max}"
+
+
+def close_hint(word: str, choices: Iterable[str]) -> str:
+    hint = did_you_mean(word, choices)
+    return hint if hint.startswith("did you mean") else ""
+
+
+def or_list(words: Iterable[str]) -> str:
+    """``a, b or c``: the words as a choice in a message."""
+    words = list(words)
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def allowed_items(param: Param, items: Mapping[str, Item]) -> list[str]:
+    """The items an item parameter accepts: its ``one_of`` list, else the items of its ``kinds``, else every item."""
+    if param.one_of:
+        return [name for name in param.one_of if name in items]
+    if param.kinds:
+        return [name for name, item in items.items() if item.kind in param.kinds]
+    return list(items)
+
+
+
+# --------------------------------------------------------------------------------------------------
+# Building the model from plain data (tolerant: malformed parts become None and are not checked)
+
+
+def mapping(value: Any) -> dict:
+    return value if isinstance(value, dict) else {}
+
+
+def strings(value: Any) -> tuple[str, ...]:
+    return tuple(v for v in value if isinstance(v, str)) if isinstance(value, list) else ()
+
+
+def build_item(name: str, raw: Any) -> Item:
+    raw = mapping(raw)
+    kind = raw.get("kind") if isinstance(raw.get("kind"), str) else None
+    stock = raw.get("stock", 0)
+    return Item(name, kind, str(raw.get("description", "")), strings(raw.get("synonyms")),
+                stock if isinstance(stock, int) and not isinstance(stock, bool) else 0)
+
+
+def _int_or_none(value: Any) -> int | None:
+    return value if isinstance(value, int) and not isinstance(value, bool) else None
+
+
+def build_param(raw: Any) -> Param | None:
+    if not isinstance(raw, dict) or not isinstance(raw.get("name"), str):
+        return None
+    if raw.get("type") not in ("number", "item"):
+        return None
+    return Param(raw["name"], raw["type"], _int_or_none(raw.get("min")), _int_or_none(raw.get("max")),
+                 strings(raw.get("kinds")), strings(raw.get("one_of")),
+                 str(raw.get("description", "")))
+
+
+def build_action(name: str, raw: Any) -> Action | None:
+    if not isinstance(raw, dict):
+        return None
+    raw_params = raw.get("params", [])
+    if not isinstance(raw_params, list):
+        return None
+    params = [build_param(p) for p in raw_params]
+    if any(p is None for p in params):
+        return None
+    return Action(name, str(raw.get("description", "")), tuple(params),
+                  dict(mapping(raw.get("consumes"))), dict(mapping(raw.get("produces"))))
+
+
+def limits_of(data: dict) -> Limits:
+    raw = mapping(data.get("limits"))
+    quantity = _int_or_none(raw.get("max_quantity"))
+    steps = _int_or_none(raw.get("max_steps"))
+    return Limits(DEFAULT_MAX_QUANTITY if quantity is None else quantity,
+                  DEFAULT_MAX_STEPS if steps is None else steps)
+
+
+# --------------------------------------------------------------------------------------------------
+# Semantic checks
