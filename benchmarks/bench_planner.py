@@ -22,8 +22,9 @@ sys.path.insert(0, str(ROOT))
 
 from engine.domain import load_domain  # noqa: E402
 from engine.domain.edit import ALL, Edit  # noqa: E402
+from engine.domain.edit_check import edit_problems  # noqa: E402
 from engine.domain.plan import check_plan, parse_plan  # noqa: E402
-from engine.domain.planner import PlanError, apply_edit, edit_problems  # noqa: E402
+from engine.domain.planner import PlanError, apply_edit  # noqa: E402
 
 KINDS = ("without", "extra", "add", "double", "swap")
 IMPOSSIBLE = "impossible"

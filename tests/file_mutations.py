@@ -4,7 +4,7 @@ Shared by tests/test_fuzz.py (a bounded sample, in CI) and benchmarks/bench_fuzz
 ``check(case, folder)`` writes one input and loads it the way ``bt-action validate`` does (then builds a
 tree, or loads a domain, that validated); the contract is that it returns errors every one of which is
 located (``FILE:LINE:COL``, or only ``FILE`` for a problem with the file itself), or nothing, and never
-raises, within ``SECONDS`` and ``MEGABYTES`` (the bounds the limits in engine/source.py give).
+raises, within ``SECONDS`` and ``MEGABYTES`` (the bounds the limits in engine/config/source.py give).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The domain model and loader (engine/domain.py), its schema, and the shipped kitchen domain."""
+"""The domain model and loader (engine/domain/), its schema, and the shipped kitchen domain."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def kitchen() -> Domain:
 
 
 # --------------------------------------------------------------------------------------------------
-# A tiny stock simulation (the real one is engine/plan.py's business)
+# A tiny stock simulation (the real one is engine/domain/plan.py's business)
 
 
 class Shortage(Exception):

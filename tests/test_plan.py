@@ -1,4 +1,4 @@
-"""check_plan (engine/plan.py) and the stock simulation behind it (engine/simulation.py)."""
+"""check_plan (engine/domain/plan.py) and the stock simulation behind it (engine/domain/simulation.py)."""
 
 from __future__ import annotations
 

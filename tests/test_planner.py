@@ -1,4 +1,4 @@
-"""The planner (engine/planner.py), edit_schema, and the plan_edit node."""
+"""The planner (engine/domain/planner.py), edit_schema, and the plan_edit node."""
 
 from __future__ import annotations
 
@@ -12,8 +12,9 @@ from jsonschema import Draft202012Validator
 
 from engine.domain import load_domain
 from engine.domain.edit import ALL, Edit
+from engine.domain.edit_check import edit_problems
 from engine.domain.plan import Plan, check_plan, edit_schema
-from engine.domain.planner import PlanError, Planner, apply_edit, edit_problems
+from engine.domain.planner import PlanError, Planner, apply_edit
 from engine.llm.scripted import ScriptedLLM
 from engine.runtime.session import Session
 

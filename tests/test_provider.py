@@ -154,10 +154,11 @@ def test_api_keys_local_servers_get_a_dummy_and_an_explicit_one_is_sent(server, 
 
 def test_cli_passes_api_key_and_timeouts(monkeypatch):
     from engine import cli
+    from engine.cli import chat
 
     args = cli.parser().parse_args(["chat", "--model", "openai/x", "--api-base", "http://127.0.0.1:1/v1",
                                     "--api-key", "sk-1", "--timeout", "3", "--turn-timeout", "9"])
-    llm = cli._backend(args)
+    llm = chat.backend_for(args)
     assert (llm.api_key, llm.timeout, args.turn_timeout) == ("sk-1", 3.0, 9.0)
     for command in (["run", "--script", "x.yaml"], ["eval"], ["calibrate"]):
         assert cli.parser().parse_args([*command, "--api-key", "k"]).api_key == "k"

@@ -1,4 +1,4 @@
-"""Cross-file subtrees with parameters and key remapping (engine/subtrees.py): what they build, and a
+"""Cross-file subtrees with parameters and key remapping (engine/config/subtrees.py): what they build, and a
 located error (FILE:LINE:COL, pointer) for every bad reference."""
 
 from pathlib import Path

@@ -22,7 +22,7 @@ import math
 from collections.abc import Sequence
 
 from ..errors import EngineError, did_you_mean
-from .calls import Arg, parse_call
+from .calls import Arg
 from .edit import ALL, Edit
 from .model import Action, Domain, Task, allowed_items, resolve_item_ref
 from .plan import Plan, check_plan
@@ -77,7 +77,8 @@ def text(step: PlanStep) -> str:
     return f"{step[0]}({', '.join(map(str, step[1]))})"
 
 
-def _round(value: float) -> int:
+def round_count(value: float) -> int:
+    """A scaled quantity as a whole count: rounded half up, at least 1."""
     return max(1, math.floor(value + 0.5))
 
 
@@ -298,7 +299,7 @@ class Planner:
         form = self.form(steps, item)
         if form is None:
             raise self._fixed(item) if self.mentions(steps, item) else PlanError(f"{self.task.title} has no {item}")
-        return self.set(steps, form, _round(self.amount(steps, form) * factor))
+        return self.set(steps, form, round_count(self.amount(steps, form) * factor))
 
     def scale_all(self, steps: list[PlanStep], factor: float) -> list[PlanStep]:
         out: list[PlanStep] = []
@@ -306,11 +307,11 @@ class Planner:
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.type == "number"]
             if numbers:
-                scaled = tuple(max(params[i].min, _round(a * factor)) if i in numbers else a
+                scaled = tuple(max(params[i].min, round_count(a * factor)) if i in numbers else a
                                for i, a in enumerate(args))
                 out += self._sized((name, scaled), numbers[0], scaled[numbers[0]])
             elif any(v > 0 for v in self.net((name, args)).values()):
-                out += [(name, args)] * _round(factor)
+                out += [(name, args)] * round_count(factor)
             else:
                 out.append((name, args))
         result = self.balance(out)
@@ -419,49 +420,3 @@ def _placing(action: Action) -> tuple[int, int] | None:
             if action.params[item].type == "item" and action.params[count].type == "number":
                 return item, count
     return None
-
-
-def edit_problems(plan: Plan, edit: Edit, domain: Domain) -> list[str]:
-    """How a (valid) plan fails to do what ``edit`` asks of its base task: a removed item still used, an
-    added one missing, a quantity not as asked. Empty when it does what was asked."""
-    planner = Planner(domain, edit.base_task)
-    base, mine = planner.base, [(n, tuple(a)) for n, a in map(parse_call, plan.steps)]
-    problems = []
-
-    def gone(item: str) -> None:
-        for name in dict.fromkeys([item, planner.form(base, item) or item]):
-            if planner.mentions(mine, name):
-                problems.append(f"{name} is still in the plan")
-
-    def amount(item: str, expected: int) -> None:
-        form = planner.form(base, item) or planner.form(mine, item) or planner.placeable_form(item) or item
-        if planner.amount(mine, form) != expected:
-            problems.append(f"{planner.amount(mine, form)} {form} instead of {expected}")
-
-    for item in edit.remove:
-        gone(item)
-    for old, new in edit.swap:
-        if planner.delivers(mine, old, planner.form(base, old)):
-            problems.append(f"{old} is still in the plan")
-        if not planner.mentions(mine, new) and not planner.mentions(mine, planner.placeable_form(new) or new):
-            problems.append(f"{new} is not in the plan")
-    for item in edit.add:
-        form = planner.form(base, item)
-        amount(item, edit.set.get(item) or (planner.amount(base, form) if form else 0) + 1)
-    for item, count in edit.set.items():
-        if item not in edit.add:
-            amount(item, count)
-    for item, factor in edit.scale.items():
-        targets = [item] if item != ALL else sorted({i for s in base for i, v in planner.net(s).items() if v > 0}
-                                                    | {p[0] for s in base if (p := planner.placement(s))})
-        for target in targets:
-            form = planner.form(base, target) or target
-            expected = planner.amount(base, form) or _made(planner, base, form)
-            got = planner.amount(mine, form) or _made(planner, mine, form)
-            if got != _round(expected * factor):
-                problems.append(f"{got} {form} instead of {_round(expected * factor)}")
-    return problems
-
-
-def _made(planner: Planner, steps: Sequence[PlanStep], item: str) -> int:
-    return sum(max(planner.net(s).get(item, 0), 0) for s in steps)

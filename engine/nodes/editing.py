@@ -1,4 +1,4 @@
-"""Editing leaves: a plan for an intended edit of a known task, written by the planner (engine/planner.py)."""
+"""Editing leaves: a plan for an intended edit of a known task, written by the planner (engine/domain/planner.py)."""
 
 from __future__ import annotations
 
