@@ -106,8 +106,14 @@ MODIFICATIONS = [
     ("pancakes with three times the syrup", ("modification", PAN, {"scale": {"maple_syrup": 3.0}})),
     ("bacon and egg sandwich with no bacon and extra cheese",
      ("modification", BAE, {"remove": ["bacon"], "add": ["cheese"]})),
+    # measure words count the item in its own units; an item named twice ("rashers of bacon") is one item
+    ("the pancakes with 2 slices of bacon", ("modification", PAN, {"add": ["bacon"], "set": {"bacon": 2}})),
+    ("bacon and egg sandwich with three more rashers of bacon", ("modification", BAE, {"set": {"bacon": 5}})),
+    ("huevos rancheros but leave off the cheese", None),  # the dish has no cheese: nothing to leave off
+    ("the full english, leave off the beans", ("modification", FEB, {"remove": ["beans"]})),
 ]
 INFEASIBLE = [
+    ("Do the ironing, would you?", ("infeasible", "ironing")),  # "do the ...": an imperative, not a question
     ("pancakes with goat cheese", ("infeasible", "I don't have goat cheese")),
     ("bacon and egg sandwich with vegan cheese please", ("infeasible", "I don't have vegan cheese")),
     ("pancakes with chocolate chips, please", ("infeasible", "I don't have chocolate chips")),
@@ -411,7 +417,8 @@ def test_equally_close_names_are_ambiguous(tmp_path):
 
 def test_no_kitchen_word_in_the_grounding_code():
     words = {w for item in KITCHEN.items.values() for name in (item.name, *item.synonyms)
-             for w in re.findall(r"[a-z]+", name.lower())} - {"side", "top", "plain", "and", "of", "on", "with"}
+             for w in re.findall(r"[a-z]+", name.lower())} - {"side", "top", "plain", "and", "of", "on", "with",
+                                                                 "slice", "slices"}  # grammar: a measure word
     words |= {w for task in KITCHEN.tasks for w in task.split("_")} - {"and", "with", "on", "the", "side", "clean",
                                                                         "living", "room", "floor", "full"}
     for path in [*sorted(Path("engine/grounding").glob("*.py")), Path("engine/nodes/grounding.py")]:

@@ -9,7 +9,7 @@ from typing import Any
 
 from .lexicon import Lexicon
 from .words import (
-    DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
+    DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
     TALK, VAGUE, WH, similarity)
 
 
@@ -138,7 +138,7 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
     if (word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would")) \
             and not after_determiner:
         return "verb"
-    if word in FILLER or word in GLUE or s in lex.names:
+    if word in FILLER or word in GLUE or s in MEASURES or s in lex.names:
         return "filler"
     if s in lex.vague:
         return "vague"
@@ -172,6 +172,9 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     count = next((lab.value for lab in chunk if lab.kind == "qty"), None)
     modifier = next((lab.value for lab in chunk if lab.kind == "op"), None)
     items = [k for k, lab in enumerate(chunk) if lab.kind == "item"]
+    if len(items) == 2 and chunk[items[0]].value == chunk[items[1]].value and \
+            all(lab.word == "of" or lab.kind == "filler" for lab in chunk[items[0] + 1:items[1]]):
+        items = items[1:]  # "scoops of ice cream" where both name the item
     unknown = [k for k, lab in enumerate(chunk) if lab.kind == "unknown"]
     other = [lab for lab in chunk if lab.kind in ("itemword", "taskword", "vocab", "vague", "verb")]
     if unknown:

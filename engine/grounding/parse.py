@@ -149,6 +149,8 @@ def _is_question(toks: list[str]) -> bool:
         return False
     if words[0] in WH:
         return True
+    if words[0] in ("do", "did") and len(words) > 1 and words[1] in DETERMINERS:
+        return False  # "do the laundry": an imperative, not "does the ... ?"
     return words[0] in AUX_QUESTION and len(words) > 1 and words[1] in SUBJECTS
 
 

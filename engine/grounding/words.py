@@ -23,6 +23,9 @@ FILLER = {
     "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once", "amount", "quantity",
     "helping",
 } | DETERMINERS
+# Words that count an item in its own units ("two slices of cake", "three scoops of ice cream"), read as filler
+# (stemmed) unless the domain names them as an item.
+MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet"}
 REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order",
                  "need", "grab", "fancy"}
 DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab"}
@@ -49,7 +52,7 @@ NUMBERS = {w: n for n, w in enumerate(UNITS)} | {"thirty": 30, "forty": 40, "fif
                                                  "couple": 2, "pair": 2}
 MULTIPLIERS = {"hundred": 100, "thousand": 1000}
 # Edit words, longest first; the value is the operation (see _apply).
-OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("instead", "of"): "instead",
+OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("leave", "off"): "remove", ("instead", "of"): "instead",
        ("rather", "than"): "instead", ("twice", "the"): "double", ("half", "the"): "half",
        ("topped", "with"): "add", ("without",): "remove", ("no",): "remove", ("hold",): "remove",
        ("minus",): "remove", ("skip",): "remove", ("except",): "remove", ("with",): "add", ("add",): "add",
