@@ -358,6 +358,8 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
             parse.changes.append({"op": "add", "item": lab.value, "count": count})
         elif lab.kind in ("item", "unknown", "itemword") and after is not None and after.kind == "task":
             parse.doubts.append(f"'{lab.word}' before a task name changes it")
+            if lab.kind == "item":  # "a large <task>": the best reading puts it in (or in place of its kind)
+                parse.changes.append({"op": "add", "item": lab.value, "count": None})
         elif lab.kind in ("item", "taskword") and not mentions:
             named.append(stem(lab.word) if lab.kind == "taskword" else _head_of(parse, lab))
         else:
