@@ -19,11 +19,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from engine.config.load import load_tree  # noqa: E402
+from engine.semantic.fit import heads_alone  # noqa: E402
 from engine.domain import load_domain  # noqa: E402
 from engine.evaluation.cases import load_cases  # noqa: E402
 from engine.evaluation.evaluate import evaluate  # noqa: E402
 from engine.llm.base import Backend, LLMError  # noqa: E402
-from engine.runtime.calibration_data import Calibration, NodeFit  # noqa: E402
 from engine.runtime.session import Session, resolve_tree  # noqa: E402
 
 DOMAINS = ("kitchen", "barista", "household")
@@ -39,12 +39,6 @@ class Untrusted(Backend):
         raise LLMError("provider", f"the benchmark asked the LLM at {node}")
 
 
-def untrusted_calibration(domain: str) -> Calibration:
-    """A calibration saying the model carries no signal on any check (so it is not asked to write)."""
-    node = NodeFit(0.5, 10, 0.5, (0.3, 0.7), False, "-")
-    return Calibration("untrusted", domain, 0.15, "-", "-", {"ambiguity": node, "known_task": node})
-
-
 def latency(turns: int) -> None:
     import engine.grounding.parse as parse
     import engine.semantic.encoder as encoder_module
@@ -55,7 +49,7 @@ def latency(turns: int) -> None:
     load = time.perf_counter() - started
     texts = [c.turns[0].user for c in load_cases(load_domain("kitchen"))]
     seconds = []
-    with Session("bt_action_plus", "kitchen", Untrusted(), calibration=untrusted_calibration("kitchen")) as s:
+    with Session("bt_action_plus", "kitchen", Untrusted(), calibration=heads_alone("kitchen")) as s:
         for i in range(turns):
             parse._GROUNDED.clear()  # every turn cold: no message grounded before (a repeat would be cached)
             s.scorers._cache.clear()
@@ -93,7 +87,7 @@ def leave_one_domain_out() -> None:
         prior = fit_heads(resolve_tree("bt_action_plus"), others).heads
         domain = load_domain(name)
         result = evaluate(tree, domain, Untrusted(), load_cases(domain), heads=prior,
-                          calibration=untrusted_calibration(name))
+                          calibration=heads_alone(name))
         s = result.summary()
         wrong = s["errors"]["false_execution"] + s["errors"]["presumptive_execution"]
         cats = ", ".join(f"{c} {v['passed']}/{v['cases']}" for c, v in s["by_category"].items())

@@ -18,7 +18,7 @@ from ..evaluation import stats
 from ..evaluation.fit_llm import NONE, Example, Scorer, load_examples, targets, true_option
 from ..llm.base import Backend, LLMError
 from ..runtime import conformal
-from ..runtime.calibration_data import data_hash
+from ..runtime.calibration_data import Calibration, NodeFit, data_hash
 from .encoder import CachedEncoder, Encoder, default_encoder
 from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
 from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds, softmax
@@ -223,12 +223,20 @@ class _Refuse(NoLLM):
     scorers = "auto"
 
 
+def heads_alone(domain: str) -> Calibration:
+    """A model calibration that found no signal on any check, so that a session decides with the heads and
+    templates alone and asks the model to write nothing: what the offline default does with SmolLM2."""
+    node = NodeFit(0.5, 10, 0.5, (0.3, 0.7), False, "-")
+    return Calibration("heads alone", domain, 0.15, "-", "-", {"ambiguity": node, "known_task": node})
+
+
 def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
                   threshold_range: tuple[float, float] | None = None,
                   encoder: Encoder | None = None, misses: list | None = None) -> dict[str, Any]:
     """The tree itself on the domain's calibration examples, each decided by heads fitted without its fold
-    (and without the LLM): the share whose reply has the example's category (and, for a clear request, runs
-    its task). Answers to a proposal are left out (their plan is not in the example)."""
+    (and without the LLM, which writes nothing either, as on the offline default): the share whose reply has
+    the example's category (and, for a clear request, runs its task; for a change, proposes a plan that
+    checks). Answers to a proposal are left out (their plan is not in the example)."""
     from ..evaluation.fit_llm import load_examples as _load
     from ..runtime.context import Message
     from ..runtime.session import Session
@@ -250,12 +258,13 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
         bank = (embedded[keep], [examples[j].category for j in keep])
         for i in part:
             example = usable[i]
-            with Session(tree, domain, _Refuse(), calibration=None, heads=heads) as session:
+            with Session(tree, domain, _Refuse(), calibration=heads_alone(domain.name), heads=heads) as session:
                 session.scorers.use_bank(*bank)
                 session.history = [session.history[0], *(Message(r, t, 0.0) for r, t in example.history)]
                 reply = session.send(example.user)
             right = reply.category == example.category and (example.category != "clear" or
-                                                            reply.task == example.task)
+                                                            reply.task == example.task) and \
+                (example.category != "modification" or bool(reply.proposal) and not reply.proposal_problems)
             hits.setdefault(example.category, []).append(right)
             if not right and misses is not None:
                 misses.append((example.id, example.user, example.category, reply.category, reply.text[:90]))
