@@ -1,3 +1,5 @@
+"""``python -m engine``: the ``bt-action`` command line."""
+
 import sys
 
 from .cli import main

@@ -66,6 +66,7 @@ class ConfigError:
         return f"{text} ({shorten(self.hint, 500)})" if self.hint else text
 
     def sort_key(self) -> tuple:
+        """Order by file, position, pointer, message."""
         return (self.file, self.line, self.column, self.pointer, self.message)
 
 

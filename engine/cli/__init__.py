@@ -67,6 +67,7 @@ def _conversation_args(p: argparse.ArgumentParser) -> None:
 
 
 def parser() -> argparse.ArgumentParser:
+    """The ``bt-action`` argument parser: every command, its options and help."""
     top = argparse.ArgumentParser(
         prog="bt-action",
         description="Declarative behaviour trees that let a robot understand instructions with LLMs.",
@@ -260,6 +261,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``bt-action`` with ``argv`` (default: the process's); the exit status (1 file errors, 2 other errors)."""
     args = parser().parse_args(argv)
     try:
         return _run(args)

@@ -86,6 +86,7 @@ def _lines(prompt: str):
 
 
 def cmd_chat(args: argparse.Namespace) -> int:
+    """``bt-action chat``: talk to the robot on the terminal, one line a turn, until exit or end of input."""
     transcript = _default_transcript(args)
     with _Thinking("loading the tree, the domain and the model..."):
         session = _session(args, transcript)
@@ -110,6 +111,7 @@ def cmd_chat(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    """``bt-action run``: play a script's user turns through a session and print the dialogue."""
     from ..config.source import read
 
     script = read(args.script).data or {}

@@ -11,6 +11,7 @@ from .chat import backend_for
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
+    """``bt-action calibrate``: fit a model's thresholds and q-hat on the calibration examples (or the heads)."""
     from ..domain import load_domain
     from ..evaluation.fit_llm import calibrate
     from ..runtime.calibration_data import calibration_path
@@ -62,6 +63,7 @@ def _fit_heads(args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
+    """``bt-action eval``: play the domain's cases through each tree and write the report."""
     from ..config.load import load_tree
     from ..domain import load_domain
     from ..evaluation import report

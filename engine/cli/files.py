@@ -12,6 +12,7 @@ from ..errors import ConfigErrors, EngineError
 
 
 def print_errors(errors) -> None:
+    """Print each error to stderr, then how many of them are errors."""
     for error in errors:
         print(error, file=sys.stderr)
     count = sum(1 for e in errors if e.severity == "error")
@@ -19,6 +20,7 @@ def print_errors(errors) -> None:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
+    """``bt-action validate``: check each file (or domain folder's files) and print every error; 1 if any."""
     from ..config.load import check_file, files_to_check
 
     errors = []
@@ -33,6 +35,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
+    """``bt-action render-diagram``: draw a tree as DOT or ASCII on stdout, or to a file in any format."""
     from .. import render
     from ..config.load import load_tree
     from ..registry import default_registry
@@ -90,6 +93,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 
 def cmd_nodes(args: argparse.Namespace) -> int:
+    """``bt-action nodes``: list the node types with their parameters and ports (or as JSON)."""
     from ..registry import default_registry
 
     registry = default_registry()
@@ -133,6 +137,7 @@ def cmd_catalogue(args: argparse.Namespace) -> int:
 
 
 def cmd_domains(args: argparse.Namespace) -> int:
+    """``bt-action domains``: list the domains found, where from, and their size or errors."""
     from ..domain import find_domains, load_domain
 
     rows = []
@@ -162,6 +167,7 @@ def cmd_domains(args: argparse.Namespace) -> int:
 
 
 def cmd_schema(args: argparse.Namespace) -> int:
+    """``bt-action schema``: print a JSON Schema (the tree's generated from the registry), or write it."""
     from ..config import schema
     from ..registry import default_registry
 
@@ -177,6 +183,7 @@ def cmd_schema(args: argparse.Namespace) -> int:
 
 
 def cmd_check_plan(args: argparse.Namespace) -> int:
+    """``bt-action check-plan``: check a plan file (or stdin) against a domain and print its problems."""
     from ..config.source import MAX_FILE_BYTES, read_bytes
     from ..domain import load_domain
     from ..domain.plan import check_plan, read_plan

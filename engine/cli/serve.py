@@ -10,6 +10,7 @@ from .chat import backend_for
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
+    """``bt-action serve``: the HTTP API and page over live sessions."""
     from ..server.app import ServerConfig, serve
 
     backend = backend_for(argparse.Namespace(**{**vars(args), "api_key": args.provider_key}))
@@ -21,6 +22,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
+    """``bt-action view``: the page over a recorded transcript."""
     from ..server.app import ServerConfig, serve
 
     if not Path(args.transcript).is_file():

@@ -28,6 +28,7 @@ class BuiltTree:
 
     @property
     def root(self) -> py_trees.behaviour.Behaviour:
+        """The root behaviour of the py_trees tree."""
         return self.tree.root
 
 
@@ -41,6 +42,7 @@ class BuildContext:
         self.behaviours: dict[str, py_trees.behaviour.Behaviour] = {}
 
     def build_node(self, spec: NodeSpec) -> py_trees.behaviour.Behaviour:
+        """The behaviour of ``spec`` with its children (or a substitute whose pattern matches its path), kept by path."""
         for pattern, make in self.substitutions.items():
             if fnmatch.fnmatchcase(spec.path, pattern):
                 behaviour = make(spec)

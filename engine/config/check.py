@@ -70,6 +70,7 @@ def _names(tree, roots) -> list[ConfigError]:
 
 
 def written_keys(nodes, registry) -> set[str]:
+    """The blackboard keys the output ports of ``nodes`` write."""
     keys = set()
     for node in nodes:
         manifest = registry.get(node.type)

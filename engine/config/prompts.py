@@ -96,6 +96,7 @@ def render(source: str, context: dict[str, Any]) -> str:
 
 @dataclass
 class Prompt:
+    """One named prompt: the user template, the answer it expects, its examples, and where it was defined."""
     name: str
     answer: str
     user: str
@@ -114,6 +115,7 @@ class PromptSet:
     base: str = ""  # pointer of the prompt set inside doc ("" for its own file, "/prompts" inline)
 
     def pointer(self, *parts: str | int) -> str:
+        """The JSON Pointer of ``parts`` inside the prompt set's document."""
         pointer = self.base
         for part in parts:
             pointer = pointer_join(pointer, part)
@@ -130,6 +132,7 @@ class PromptSet:
         return out
 
     def syntax_errors(self) -> list[ConfigError]:
+        """The Jinja2 syntax errors of the system prompt and every user template, located."""
         errors = []
         sources = [(self.pointer("system"), self.system)]
         sources += [(self.pointer("prompts", p.name, "user"), p.user) for p in self.prompts.values()]

@@ -23,12 +23,15 @@ def data_root() -> Path:
 
 
 def schemas_dir() -> Path:
+    """The shipped JSON Schemas folder."""
     return data_root() / "schemas"
 
 
 def trees_dir() -> Path:
+    """The shipped trees folder."""
     return data_root() / "trees"
 
 
 def domains_dir() -> Path:
+    """The shipped domains folder."""
     return data_root() / "domains"

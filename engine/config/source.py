@@ -65,6 +65,7 @@ class Positions:
 
     def error(self, pointer: str, message: str, hint: str = "", key: bool = False,
               severity: str = "error") -> ConfigError:
+        """A ``ConfigError`` located at ``pointer`` (at its key when ``key``)."""
         line, column = self.of(pointer, key=key)
         return ConfigError(self.file, line, column, pointer, message, hint, severity)
 
@@ -79,10 +80,12 @@ class Document:
 
     @property
     def name(self) -> str:
+        """The file the document was read from."""
         return self.positions.file
 
     def error(self, pointer: str, message: str, hint: str = "", key: bool = False,
               severity: str = "error") -> ConfigError:
+        """A ``ConfigError`` located at ``pointer`` in this document (at its key when ``key``)."""
         return self.positions.error(pointer, message, hint, key=key, severity=severity)
 
 

@@ -73,6 +73,7 @@ class SubtreeParam:
 
 @dataclass
 class BlackboardKey:
+    """A blackboard key a tree declares: its name, description and default."""
     name: str
     description: str = ""
     default: Any = None

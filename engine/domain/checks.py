@@ -82,6 +82,7 @@ class Simulation:
     unsound: set[str]
 
     def errors(self, doc: Document, base: str, texts: list[str]) -> list[ConfigError]:
+        """The flow problems of a task's steps, each at its step; none when a step uses an unsound name."""
         calls = [parse_call(text) for text in texts]
         if any(name in self.unsound or any(i in self.unsound for i in self._items(name, args))
                for name, args in calls):

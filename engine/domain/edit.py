@@ -33,6 +33,7 @@ class Edit:
 
     @property
     def is_empty(self) -> bool:
+        """Whether the edit asks for no change at all."""
         return not (self.remove or self.add or self.swap or self.scale or self.set or self.then)
 
     def items(self) -> set[str]:

@@ -106,6 +106,7 @@ def resolve_domain(name_or_path: str | Path) -> Path:
 
 
 def domain_file(path: str | Path) -> Path:
+    """The domain file of ``path``: its ``domain.yaml`` when it is a folder."""
     path = Path(path)
     return path / DOMAIN_FILE if path.is_dir() else path
 

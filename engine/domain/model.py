@@ -24,6 +24,7 @@ DEFAULT_MAX_STEPS = 30
 
 @dataclass(frozen=True)
 class Persona:
+    """Who the robot is: its name, role and greeting."""
     name: str
     role: str
     greeting: str
@@ -31,12 +32,14 @@ class Persona:
 
 @dataclass(frozen=True)
 class Limits:
+    """The largest quantity one call may ask for, and the most steps a plan may have."""
     max_quantity: int = DEFAULT_MAX_QUANTITY
     max_steps: int = DEFAULT_MAX_STEPS
 
 
 @dataclass(frozen=True)
 class Item:
+    """Something the robot uses or makes: its kind, description, synonyms and starting stock."""
     name: str
     kind: str
     description: str
@@ -46,6 +49,7 @@ class Item:
 
 @dataclass(frozen=True)
 class Param:
+    """A typed action parameter: a number in a range, or an item (of some kinds, or one of some names)."""
     name: str
     type: str  # "number" or "item"
     min: int | None = None
@@ -70,6 +74,7 @@ Effects = Mapping[str, int | str]
 
 @dataclass(frozen=True)
 class Action:
+    """What the robot can do: its typed parameters and the items it consumes and produces."""
     name: str
     description: str
     params: tuple[Param, ...]
@@ -83,6 +88,7 @@ class Action:
 
     @property
     def params_text(self) -> str:
+        """The parameters as shown in signatures, e.g. ``count: number 1..6``."""
         return ", ".join(f"{p.name}: {p.describe()}" for p in self.params)
 
     def bind(self, args: Iterable[Arg]) -> tuple[dict[str, int], dict[str, int]]:
@@ -113,6 +119,7 @@ def resolve_item_ref(key: str, values: Mapping[str, Arg]) -> str:
 
 @dataclass(frozen=True)
 class Step:
+    """One step of a known task: its text, parsed into the action and its arguments."""
     text: str
     action: str
     args: tuple[Arg, ...]
@@ -121,6 +128,7 @@ class Step:
 
 @dataclass(frozen=True)
 class Task:
+    """A known task: its id, title, aliases, description and steps."""
     id: str
     title: str
     aliases: tuple[str, ...]
@@ -130,6 +138,7 @@ class Task:
 
 @dataclass(frozen=True, eq=False)
 class Domain:
+    """A whole domain: persona, limits, item kinds, items, actions and known tasks."""
     name: str
     title: str
     persona: Persona
@@ -204,6 +213,7 @@ def name_key(text: str) -> str:
 
 
 def synonym_index(items: Iterable[Item]) -> dict[str, str]:
+    """Normalised name or synonym -> item name, over ``items`` (the first item to claim a word keeps it)."""
     index: dict[str, str] = {}
     for item in items:
         index.setdefault(name_key(item.name), item.name)
@@ -275,6 +285,7 @@ def _bounds_hint(param: Param) -> str:
 
 
 def close_hint(word: str, choices: Iterable[str]) -> str:
+    """A "did you mean" hint for ``word`` among ``choices``, or "" when none is close."""
     hint = did_you_mean(word, choices)
     return hint if hint.startswith("did you mean") else ""
 
@@ -300,14 +311,17 @@ def allowed_items(param: Param, items: Mapping[str, Item]) -> list[str]:
 
 
 def mapping(value: Any) -> dict:
+    """``value`` if it is a dict, else an empty one."""
     return value if isinstance(value, dict) else {}
 
 
 def strings(value: Any) -> tuple[str, ...]:
+    """The strings of ``value`` if it is a list, else none."""
     return tuple(v for v in value if isinstance(v, str)) if isinstance(value, list) else ()
 
 
 def build_item(name: str, raw: Any) -> Item:
+    """The item ``name`` from its raw data, taking defaults for what is missing or mistyped."""
     raw = mapping(raw)
     kind = raw.get("kind") if isinstance(raw.get("kind"), str) else None
     stock = raw.get("stock", 0)
@@ -320,6 +334,7 @@ def _int_or_none(value: Any) -> int | None:
 
 
 def build_param(raw: Any) -> Param | None:
+    """The parameter from its raw data, or None when it has no name or no known type."""
     if not isinstance(raw, dict) or not isinstance(raw.get("name"), str):
         return None
     if raw.get("type") not in ("number", "item"):
@@ -330,6 +345,7 @@ def build_param(raw: Any) -> Param | None:
 
 
 def build_action(name: str, raw: Any) -> Action | None:
+    """The action ``name`` from its raw data, or None when it or a parameter is malformed."""
     if not isinstance(raw, dict):
         return None
     raw_params = raw.get("params", [])
@@ -343,6 +359,7 @@ def build_action(name: str, raw: Any) -> Action | None:
 
 
 def limits_of(data: dict) -> Limits:
+    """The domain's limits from its raw data, the defaults for what is missing."""
     raw = mapping(data.get("limits"))
     quantity = _int_or_none(raw.get("max_quantity"))
     steps = _int_or_none(raw.get("max_steps"))

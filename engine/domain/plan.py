@@ -33,14 +33,17 @@ class Plan:
 
 @dataclass
 class Report:
+    """What checking a plan found: the plan and its problems."""
     plan: Plan
     problems: list[PlanProblem] = field(default_factory=list)
 
     @property
     def valid(self) -> bool:
+        """Whether the plan has no problem."""
         return not self.problems
 
     def messages(self) -> list[str]:
+        """Each problem as text."""
         return [str(p) for p in self.problems]
 
     def as_dict(self) -> dict[str, Any]:

@@ -74,6 +74,7 @@ def _followed_by(first: list[PlanStep], then: list[PlanStep], domain: Domain) ->
 
 
 def text(step: PlanStep) -> str:
+    """A plan step as a call, e.g. ``make_item(2)``."""
     return f"{step[0]}({', '.join(map(str, step[1]))})"
 
 
@@ -96,9 +97,11 @@ class Planner:
     # -- what steps do --------------------------------------------------------------------------
 
     def effects(self, step: PlanStep) -> tuple[dict[str, int], dict[str, int]]:
+        """What the step consumes and produces: item -> quantity."""
         return self.domain.actions[step[0]].bind(step[1])
 
     def net(self, step: PlanStep) -> dict[str, int]:
+        """The step's net change of each item it touches (produced minus consumed)."""
         consumes, produces = self.effects(step)
         return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
 
@@ -108,6 +111,7 @@ class Planner:
         return (str(step[1][spot[0]]), spot[1]) if spot else None
 
     def placed(self, steps: Sequence[PlanStep], item: str) -> int:
+        """How much of ``item`` the steps place."""
         return sum(int(s[1][p[1]]) for s in steps if (p := self.placement(s)) and p[0] == item)
 
     def remaining(self, steps: Sequence[PlanStep], item: str) -> int:
@@ -115,12 +119,15 @@ class Planner:
         return self.simulate(steps).stock.get(item, 0) - self.domain.items[item].stock
 
     def amount(self, steps: Sequence[PlanStep], item: str) -> int:
+        """How much of ``item`` the steps deliver: what they place, else what they leave at the end."""
         return self.placed(steps, item) or max(self.remaining(steps, item), 0)
 
     def mentions(self, steps: Sequence[PlanStep], item: str) -> bool:
+        """Whether any step changes ``item`` or names it as an argument."""
         return any(item in self.net(s) or item in s[1] for s in steps)
 
     def simulate(self, steps: Sequence[PlanStep]):
+        """The simulation of the steps against the domain's stock."""
         return run([(self.domain.actions[n], a) for n, a in steps], self.domain.items, self.domain.plan_use_up)
 
     def form(self, steps: Sequence[PlanStep], item: str) -> str | None:
@@ -158,6 +165,7 @@ class Planner:
     # -- edits ------------------------------------------------------------------------------------
 
     def remove(self, steps: list[PlanStep], item: str) -> list[PlanStep]:
+        """The steps without ``item``, rebalanced; PlanError when there is none or nothing would be left."""
         if not self.mentions(steps, item):
             raise PlanError(f"{self.task.title} has no {item} to leave out")
         kept, needs = self._drop(steps, item)
@@ -199,6 +207,7 @@ class Planner:
                      and mapping[a] in allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
 
     def swap(self, steps: list[PlanStep], old: str, new: str) -> list[PlanStep]:
+        """The steps with ``new`` in place of ``old`` (as an argument, or placed instead); else PlanError."""
         if not self.mentions(steps, old):
             raise PlanError(f"{self.task.title} has no {old} to swap for {new}")
         form = self.form(steps, old)
@@ -242,6 +251,7 @@ class Planner:
             return None
 
     def add(self, steps: list[PlanStep], item: str, count: int | None = None) -> list[PlanStep]:
+        """The steps with ``count`` (default: one more) of ``item``, placed where the task places things."""
         form = self.form(steps, item)
         if form is not None:
             return self.set(steps, form, count if count is not None else self.amount(steps, form) + 1)
@@ -276,6 +286,7 @@ class Planner:
                 for p in action.params]
 
     def set(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
+        """The steps delivering exactly ``count`` of ``item``, shared among the steps that place it."""
         form = self.form(steps, item)
         if form is None:
             if self.mentions(steps, item):
@@ -296,12 +307,14 @@ class Planner:
         return self.balance(out)
 
     def scale(self, steps: list[PlanStep], item: str, factor: float) -> list[PlanStep]:
+        """The steps with the amount of ``item`` multiplied by ``factor``."""
         form = self.form(steps, item)
         if form is None:
             raise self._fixed(item) if self.mentions(steps, item) else PlanError(f"{self.task.title} has no {item}")
         return self.set(steps, form, round_count(self.amount(steps, form) * factor))
 
     def scale_all(self, steps: list[PlanStep], factor: float) -> list[PlanStep]:
+        """The steps with every quantity multiplied by ``factor``, rebalanced; PlanError when nothing changes."""
         out: list[PlanStep] = []
         for name, args in steps:
             params = self.domain.actions[name].params

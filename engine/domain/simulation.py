@@ -40,6 +40,7 @@ class PlanProblem:
 
 @dataclass(frozen=True)
 class Shortage:
+    """A step needed more of an item than was there."""
     step: int
     item: str
     needed: int
@@ -48,6 +49,7 @@ class Shortage:
 
 @dataclass(frozen=True)
 class Leftover:
+    """An item made and left over at the end, beyond the stock."""
     step: int  # the last step that made the item
     item: str
     amount: int
@@ -66,6 +68,7 @@ class Run:
 
     @property
     def ok(self) -> bool:
+        """Whether nothing was short and nothing was left over."""
         return not (self.shortages or self.leftovers)
 
 

@@ -32,6 +32,7 @@ class Expect:
 
 @dataclass(frozen=True)
 class CaseTurn:
+    """One user message of a case, what the reply is expected to be, and the node labels."""
     user: str
     expect: Expect
     labels: dict[str, bool] = field(default_factory=dict, hash=False)
@@ -39,6 +40,7 @@ class CaseTurn:
 
 @dataclass(frozen=True)
 class Case:
+    """A dialogue case: its id, turns, description, source and tags."""
     id: str
     turns: tuple[CaseTurn, ...]
     description: str = ""
@@ -52,6 +54,7 @@ class Case:
 
 
 def cases_path(domain: Domain) -> Path:
+    """The domain's cases file (next to its domain file)."""
     return domain.path.parent / CASES_FILE
 
 

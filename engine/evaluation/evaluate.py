@@ -26,11 +26,13 @@ class NullExecutor:
     """Executes nothing: evaluation judges what the tree decided, from the reply."""
 
     def execute(self, plan, task, domain) -> None:
+        """Do nothing."""
         return None
 
 
 @dataclass
 class TurnResult:
+    """How one turn of a case went: what was expected and got, failures, errors, LLM calls."""
     user: str
     expected: str | None
     got: str | None
@@ -41,10 +43,14 @@ class TurnResult:
     tokens: int
     llm_seconds: float
     text: str
+    plan: dict | None = None  # the proposal, else the executed plan (paper JSON)
+    trace: list[str] = field(default_factory=list)  # "node/path STATUS" per node ticked, in order
+    notes: list[dict[str, Any]] = field(default_factory=list)  # what nodes recorded (grounding included)
 
 
 @dataclass
 class CaseResult:
+    """How one case went, turn by turn."""
     id: str
     category: str | None
     tags: list[str]
@@ -52,11 +58,13 @@ class CaseResult:
 
     @property
     def passed(self) -> bool:
+        """Whether every turn passed."""
         return all(t.passed for t in self.turns)
 
 
 @dataclass
 class TreeResult:
+    """How one tree did on every case, with one model."""
     tree: str
     model: str
     cases: list[CaseResult] = field(default_factory=list)
@@ -90,6 +98,7 @@ class TreeResult:
                 for c in self.cases for i, t in enumerate(c.turns) if not t.passed]
 
     def as_dict(self) -> dict[str, Any]:
+        """The summary and every case's result, as plain data."""
         return {"summary": self.summary(), "cases": [asdict(c) | {"passed": c.passed} for c in self.cases]}
 
 
@@ -208,8 +217,26 @@ def run_case(tree: TreeSpec, domain: Domain, backend: Backend, case: Case, **ses
             reply = session.send(turn.user)
             failures, errors = judge(turn, reply, domain)
             results.append(TurnResult(turn.user, turn.expect.category, reply.category, not failures, failures,
-                                      errors, reply.llm_calls, reply.tokens, round(reply.seconds, 3), reply.text))
+                                      errors, reply.llm_calls, reply.tokens, round(reply.seconds, 3), reply.text,
+                                      _json_data(reply.proposal or reply.plan),
+                                      [f"{path} {status}" for path, status in reply.trace],
+                                      [_json_data(n) for n in reply.notes]))
     return CaseResult(case.id, case.category, list(case.tags), results)
+
+
+def _json_data(value: Any) -> Any:
+    """``value`` as plain JSON data for the report: floats rounded to 4 places (stable across machines),
+    anything else JSON cannot hold written as its ``str``."""
+    if isinstance(value, float):
+        return round(value, 4)
+    if isinstance(value, dict):
+        return {str(k): _json_data(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, set, frozenset)):
+        items = sorted(value, key=str) if isinstance(value, (set, frozenset)) else value
+        return [_json_data(v) for v in items]
+    if value is None or isinstance(value, (str, int, bool)):
+        return value
+    return str(value)
 
 
 def evaluate(tree: TreeSpec, domain: Domain, backend: Backend, cases: list[Case], *, jobs: int = 1,

@@ -9,6 +9,8 @@ through the node's ``yes_means``/``no_means``, from its category.
 from __future__ import annotations
 
 import random
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import date
 from pathlib import Path
@@ -25,7 +27,6 @@ from ..nodes.planning import option_runs, preselect, task_dict
 from ..runtime import conformal
 from ..runtime.calibration_data import (DATA_FILE, Calibration, KnownoFit, NodeFit, check_examples, data_hash,
                                         prompt_fingerprint)
-from ..runtime.context import Message
 from ..runtime.session import Session
 from . import stats
 
@@ -36,6 +37,7 @@ MEASURED_PERMUTATIONS = (1, 3)
 
 @dataclass(frozen=True)
 class Example:
+    """One calibration example: the user message, the history before it, and its labels."""
     id: str
     user: str
     history: tuple[tuple[str, str], ...] = ()
@@ -79,7 +81,7 @@ class Target:
 def targets(session: Session) -> list[Target]:
     """Every yes/no and KNOWNO prompt of the session's tree (first node per prompt)."""
     found: dict[str, Target] = {}
-    for path, behaviour in session.built.behaviours.items():
+    for path, behaviour in session.nodes().items():
         node_type = getattr(getattr(behaviour, "spec", None), "type", None)
         kind = "yes_no" if node_type in YES_NO_TYPES else "knowno" if node_type == "knowno" else None
         prompt = behaviour.params.get("prompt") if kind else None
@@ -97,20 +99,20 @@ def true_option(example: Example) -> str | None:
 
 
 class Scorer:
-    """Asks each example the question of a node, as the node itself would in a conversation."""
+    """Asks each example the question of a node, as the node itself would in a conversation (through
+    ``Session.probe``)."""
 
     def __init__(self, session: Session):
         self.session = session
-        session.gateway.require_logprobs = True
-        session.gateway.budget = 10 ** 9
 
-    def situate(self, example: Example) -> None:
+    @contextmanager
+    def situate(self, target: Target, example: Example) -> Iterator[Any]:
+        """The node of ``target`` facing ``example``: its dialogue, and the blackboard's ``task``."""
         session = self.session
-        greeting = Message("robot", session.greeting, 0.0)
-        session.history = [greeting, *(Message(r, t, 0.0) for r, t in example.history),
-                           Message("user", example.user, 0.0)]
         task = session.domain.tasks.get(example.task) if example.task else None
         session.set_value("task", task_dict(task) if task else None)
+        with session.probe(target.path, example.user, example.history) as node:
+            yield node
 
     def usable(self, target: Target, example: Example) -> bool:
         """A prompt that reads the blackboard's ``task`` can only be asked of examples that name one."""
@@ -118,16 +120,16 @@ class Scorer:
         return example.task is not None or "task" not in variables(prompt.user)
 
     def p_yes(self, target: Target, example: Example) -> float:
-        self.situate(example)
-        node = self.session.built.behaviours[target.path]
-        p, _ = self.session.gateway.yes_no(target.path, self.session.runtime.messages(node, target.prompt))
+        """The model's probability of "yes" to the target's question on ``example``."""
+        with self.situate(target, example) as node:
+            p, _ = node.runtime.llm.yes_no(target.path, node.runtime.messages(node, target.prompt))
         return p
 
     def option_runs(self, target: Target, example: Example, permutations: int) -> list[dict[str | None, float]]:
-        self.situate(example)
-        node = self.session.built.behaviours[target.path]
-        tasks = preselect(list(self.session.domain.tasks.values()), example.user, node.params.get("top_k"))
-        return option_runs(node, tasks, permutations)
+        """KNOWNO's option probabilities on ``example``, one run per option order."""
+        with self.situate(target, example) as node:
+            tasks = preselect(list(node.runtime.domain.tasks.values()), example.user, node.params.get("top_k"))
+            return option_runs(node, tasks, permutations)
 
 
 def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Example], list[Example]]:
@@ -139,6 +141,7 @@ def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Exam
 
 @dataclass
 class NodeReport:
+    """The fit of one yes/no prompt, and how many examples fitted and tested it."""
     prompt: str
     n_fit: int
     n_test: int
@@ -147,6 +150,7 @@ class NodeReport:
 
 @dataclass
 class KnownoReport:
+    """The fit of one KNOWNO prompt, and its held-out measures by number of permutations."""
     prompt: str
     by_permutations: dict[int, dict[str, float]]  # permutations -> coverage, set_size, help_rate, qhat
     fit: KnownoFit
@@ -154,12 +158,14 @@ class KnownoReport:
 
 @dataclass
 class Result:
+    """What ``calibrate`` fitted: the calibration, and a report of each node and of what was skipped."""
     calibration: Calibration
     nodes: list[NodeReport]
     knowno: list[KnownoReport]
     skipped: list[str]
 
     def text(self) -> str:
+        """The report as a table for the terminal."""
         c = self.calibration
         lines = [f"calibration of {c.domain} for {c.model} (epsilon {c.epsilon}, objective {c.objective}, "
                  f"data {c.data_hash})", ""]

@@ -47,11 +47,13 @@ class OracleLLM(Backend):
         self.unlabelled: list[tuple[str, str, str]] = []  # (case, node, user text)
 
     def begin_turn(self, case, turn) -> None:
+        """Answer from ``turn`` of ``case`` from now on."""
         self.case, self.turn = case, turn
 
     # -- answers -----------------------------------------------------------------------------------
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        """The answer the labels give for ``node`` (yes/no, a letter, JSON or text, by its type)."""
         behaviour = self.nodes.get(node)
         node_type = behaviour.spec.type if behaviour else ""
         if node_type in ("llm_check", "confirm"):

@@ -32,10 +32,12 @@ def markdown(results: list[TreeResult], domain: str) -> str:
 
 
 def as_json(results: list[TreeResult], domain: str, extra: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The report of every tree on ``domain`` as plain data."""
     return {"domain": domain, **(extra or {}), "trees": [r.as_dict() for r in results]}
 
 
 def write_json(path: Path, data: dict[str, Any]) -> Path:
+    """Write ``data`` as JSON to ``path`` (creating its folder); the path."""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(data, indent=1, sort_keys=False, ensure_ascii=False) + "\n", encoding="utf-8")
     return path

@@ -50,15 +50,18 @@ def bootstrap_auc(scored: Scored, *, rounds: int = 1000, level: float = 0.95,
 
 @dataclass(frozen=True)
 class Rates:
+    """The true and false positive rates at one threshold."""
     tpr: float  # share of yes examples decided yes
     fpr: float  # share of no examples decided yes
 
     @property
     def balanced_accuracy(self) -> float:
+        """The mean of the true positive and true negative rates."""
         return (self.tpr + 1 - self.fpr) / 2
 
 
 def rates(scored: Scored, threshold: float) -> Rates:
+    """The true and false positive rates of deciding yes at ``threshold``."""
     pos = [s for s, y in scored if y]
     neg = [s for s, y in scored if not y]
     tpr = sum(s >= threshold for s in pos) / len(pos) if pos else 0.0
@@ -67,6 +70,7 @@ def rates(scored: Scored, threshold: float) -> Rates:
 
 
 def accuracy(scored: Scored, threshold: float) -> float:
+    """The share of examples decided right by yes at ``threshold`` (0 when there are none)."""
     return sum((s >= threshold) == y for s, y in scored) / len(scored) if scored else 0.0
 
 

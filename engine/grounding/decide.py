@@ -25,6 +25,7 @@ class Decision:
     reason: str = ""
 
     def as_dict(self) -> dict[str, Any]:
+        """The decision as plain data."""
         return {"category": self.category, "task": self.task, "edit": self.edit.as_dict() if self.edit else None,
                 "candidates": list(self.candidates), "reason": self.reason}
 

@@ -76,6 +76,7 @@ def custom_ids(registry: NodeRegistry) -> dict[str, str]:
 
 
 def text_only(schema: dict) -> bool:
+    """Whether the schema takes only strings (a string, or an enum of strings)."""
     enum = schema.get("enum")
     return schema.get("type") == "string" or (enum is not None and all(isinstance(v, str) for v in enum))
 

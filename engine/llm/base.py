@@ -73,10 +73,12 @@ class Call:
     truncated: int | None = None  # the answer's real length when it was cut to MAX_ANSWER_CHARS
 
     def as_dict(self) -> dict[str, Any]:
+        """The call's fields that are set, as plain data."""
         return {k: v for k, v in self.__dict__.items() if v is not None}
 
 
 def prompt_hash(messages: list[dict[str, str]], **options: Any) -> str:
+    """A short stable hash of the messages and call options."""
     blob = json.dumps({"messages": messages, "options": options}, sort_keys=True, ensure_ascii=False)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
@@ -89,6 +91,7 @@ class Backend:
 
     def raw(self, node: str, messages: list[dict[str, str]], *, max_tokens: int, logprobs: bool = False,
             schema: dict[str, Any] | None = None) -> Raw:
+        """The model's answer to ``messages`` for ``node``: with top logprobs if asked, to ``schema`` if given."""
         raise NotImplementedError
 
 
@@ -202,6 +205,7 @@ class Gateway:
     _deadline: float | None = None
 
     def start_turn(self) -> None:
+        """Start a turn: reset its call count, its calls and its deadline."""
         self._turn_calls = 0
         self.calls = []
         self._deadline = None if self.turn_seconds is None else time.monotonic() + self.turn_seconds
@@ -277,11 +281,13 @@ class Gateway:
         return p, rest.strip()
 
     def choice(self, node: str, messages, letters: list[str]) -> dict[str, float]:
+        """The probability of each option letter, from one one-token call."""
         value, _ = self._ask(node, "letter", messages, lambda raw: score_letters(raw, letters), max_tokens=1,
                              logprobs=True)
         return value
 
     def text(self, node: str, messages, max_tokens: int = 160) -> str:
+        """The model's free-text answer (an empty one is retried as unparseable)."""
         def parse(raw: Raw) -> str:
             if not raw.text.strip():
                 raise LLMError("unparseable", "empty answer")
@@ -291,6 +297,7 @@ class Gateway:
         return value
 
     def json(self, node: str, messages, schema: dict[str, Any], max_tokens: int = 400) -> Any:
+        """The model's answer as JSON, validated against ``schema``."""
         value, _ = self._ask(node, "json", messages, lambda raw: parse_json(raw, schema), max_tokens=max_tokens,
                              schema=schema)
         return value

@@ -80,6 +80,7 @@ class EmbeddedLlama(litellm.CustomLLM):
     def completion(self, model, messages, api_base, custom_prompt_dict, model_response, print_verbose, encoding,
                    api_key, logging_obj, optional_params, acompletion=None, litellm_params=None, logger_fn=None,
                    headers=None, timeout=None, client=None):
+        """litellm's completion call, answered by the llama.cpp model named in ``model``."""
         from llama_cpp import LlamaGrammar, LogitsProcessorList
 
         name = model.split("/", 1)[1] if model.startswith("embedded/") else model

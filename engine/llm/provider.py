@@ -66,6 +66,7 @@ class LiteLLM(Backend):
         self.has_logprobs = model.startswith("embedded/")
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        """The answer of the litellm model, within the timeout and the turn's deadline."""
         import tenacity
 
         litellm = import_litellm()

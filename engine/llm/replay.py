@@ -120,6 +120,7 @@ class ReplayLLM(Backend):
         self.has_logprobs = bool(data.get("has_logprobs"))
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        """The recorded answer; MissingRecording when the prompt was not recorded."""
         key = _key(node, messages, max_tokens, logprobs, schema)
         if key not in self.recordings:
             raise MissingRecording(
@@ -152,6 +153,7 @@ class RecordingLLM(Backend):
         os.replace(partial, self.path)
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        """The recorded answer if any, else the back end's, recorded and saved."""
         key = _key(node, messages, max_tokens, logprobs, schema)
         if key in self.data["recordings"]:
             return Raw(**self.data["recordings"][key])
