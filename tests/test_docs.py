@@ -1,4 +1,5 @@
-"""Every YAML example in docs/ and the README is a valid bt-action file."""
+"""Every YAML example in docs/ and the README is a valid bt-action file (with the built-in node types; a tree
+that needs a plugin's starts ``# plugin tree: FILE`` and is checked with the plugin by test_writing_nodes)."""
 
 import re
 from pathlib import Path
@@ -9,7 +10,8 @@ from engine.config.load import check_file
 
 DOCS = [Path("README.md"), *sorted(Path("docs").glob("*.md"))]
 BLOCKS = [(doc, i, block) for doc in DOCS for i, block in
-          enumerate(re.findall(r"```yaml\n(.*?)```", doc.read_text(encoding="utf-8"), re.DOTALL))]
+          enumerate(re.findall(r"```yaml\n(.*?)```", doc.read_text(encoding="utf-8"), re.DOTALL))
+          if not block.startswith("# plugin tree: ")]
 
 
 @pytest.mark.parametrize("doc, index, block", BLOCKS, ids=[f"{d.name}-{i}" for d, i, _ in BLOCKS])
