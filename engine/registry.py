@@ -111,6 +111,7 @@ class NodeRegistry:
         return manifest
 
     def get(self, type_name: str) -> NodeManifest | None:
+        """The manifest of ``type_name``, or None."""
         return self._manifests.get(type_name)
 
     def __contains__(self, type_name: str) -> bool:
@@ -120,6 +121,7 @@ class NodeRegistry:
         return iter(sorted(self._manifests.values(), key=lambda m: (KINDS.index(m.kind), m.type)))
 
     def types(self) -> list[str]:
+        """The registered type names, sorted."""
         return sorted(self._manifests)
 
 

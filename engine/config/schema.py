@@ -176,7 +176,6 @@ def _leaf(error: ValidationError) -> ValidationError:
 def _convert(doc: Document, error: ValidationError, base: str = "") -> list[ConfigError]:
     error = _leaf(error)
     pointer = _pointer(error, base)
-    hint = ""
     if error.validator == "additionalProperties" and isinstance(error.instance, dict):
         allowed = list(error.schema.get("properties", {}))
         extras = [k for k in error.instance if k not in allowed

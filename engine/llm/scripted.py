@@ -27,6 +27,7 @@ class ScriptedLLM(Backend):
         self.seen: list[tuple[str, list[dict[str, str]]]] = []
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
+        """The next scripted answer for ``node`` (a callable is called with the messages; an LLMError is raised)."""
         self.seen.append((node, messages))
         answer = self._lookup(node)
         if isinstance(answer, list):

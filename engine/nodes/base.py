@@ -10,11 +10,13 @@ from py_trees.common import Access, Status
 from ..config.spec import NodeSpec
 from ..errors import NodeExecutionError
 from ..registry import NodeManifest, Port
+from ..runtime.context import Runtime
 
 PROMPT = {"type": "string", "description": "Name of a prompt in the tree's prompt file."}
 
 
 def key_param(description: str, default: str | None = None) -> dict[str, Any]:
+    """The parameter schema of a blackboard key (lower_snake_case), with its default if any."""
     schema: dict[str, Any] = {"type": "string", "pattern": r"^[a-z][a-z0-9_]*$", "description": description}
     if default:
         schema["default"] = default
@@ -35,7 +37,7 @@ class EngineBehaviour(py_trees.behaviour.Behaviour):
         self.path = spec.path
         self.params = spec.params
         self.context = context
-        self.runtime: Any = None
+        self._runtime: Runtime | None = None
         self.bb = self.attach_blackboard_client(name=spec.path, namespace=context.namespace)
         for port in self.manifest.ports:
             key = self.port_key(port)
@@ -45,28 +47,39 @@ class EngineBehaviour(py_trees.behaviour.Behaviour):
                     self.bb.register_key(key, access=Access.WRITE)  # inputs may be cleared by the tree
 
     def port_key(self, port: Port) -> str | None:
+        """The blackboard key the port uses: the node's parameter, else the port's default."""
         return self.params.get(port.name, port.default)
 
     def read(self, port_name: str, default: Any = None) -> Any:
+        """The value at the port's key, or ``default`` when the key is unset."""
         key = self.params.get(port_name, _port(self.manifest, port_name).default)
         return self.bb.get(key) if key and self.bb.exists(key) else default
 
     def write(self, port_name: str, value: Any) -> None:
+        """Write ``value`` to the port's key (nothing when the port has no key)."""
         key = self.params.get(port_name, _port(self.manifest, port_name).default)
         if key:
             self.bb.set(key, value)
 
     def setup(self, **kwargs: Any) -> None:
         """Receive the run-time services (``runtime=``: the session's LLM, domain, history...)."""
-        self.runtime = kwargs.get("runtime")
+        self._runtime = kwargs.get("runtime")
 
-    def update(self) -> Status:
-        if self.runtime is None:
+    @property
+    def runtime(self) -> Runtime:
+        """What the node sees of its session (the conversation, calibration, LLM, domain), once set up."""
+        if self._runtime is None:
             raise NodeExecutionError(self.path, self.manifest.type,
                                      "ticked before setup(runtime=...); run it through a Session")
+        return self._runtime
+
+    def update(self) -> Status:
+        """py_trees' tick: ``run`` the node (set up with a runtime first)."""
+        _ = self.runtime  # raises before setup(runtime=...)
         return self.run()
 
     def run(self) -> Status:  # pragma: no cover - every registered leaf overrides it
+        """One tick of the node, with its runtime; its status."""
         raise NotImplementedError
 
 

@@ -20,6 +20,7 @@ def _abs(context, key: str) -> str:
 
 
 def register(registry: NodeRegistry) -> None:
+    """Register the blackboard nodes: check_key, key_exists, set_key, unset_key."""
     registry.register(NodeManifest(
         "check_key", "condition", "Succeed when a blackboard key compares true with a value.",
         lambda spec, children, context: b.CheckBlackboardVariableValue(

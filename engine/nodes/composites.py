@@ -19,6 +19,7 @@ def _parallel(spec, children, context):
 
 
 def register(registry: NodeRegistry) -> None:
+    """Register the composites: sequence, selector, parallel."""
     registry.register(NodeManifest(
         "sequence", "composite", "Tick children in order; fail at the first failure, succeed when all succeed.",
         lambda spec, children, context: py_trees.composites.Sequence(

@@ -23,6 +23,7 @@ def _count(description: str, minimum: int = 1) -> dict:
 
 
 def register(registry: NodeRegistry) -> None:
+    """Register the decorators: py_trees' simple ones, retry, repeat, timeout, oneshot."""
     for type_name, (cls, description) in _SIMPLE.items():
         registry.register(NodeManifest(
             type_name, "decorator", description,

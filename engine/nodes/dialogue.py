@@ -19,7 +19,9 @@ CATEGORY = {"enum": CATEGORIES, "description": "The category this reply settles 
               "category": CATEGORY},
       required=("text",), template_params=("text",))
 class Say(EngineBehaviour):
+    """``say``: the robot says a templated text."""
     def run(self) -> Status:
+        """Say the rendered text (setting the turn's category if given); SUCCESS."""
         self.runtime.say(self.runtime.render(self, self.params["text"]), self.params.get("category"))
         return Status.SUCCESS
 
@@ -28,7 +30,9 @@ class Say(EngineBehaviour):
       "End the turn and wait for the user's next message (RUNNING); the next message ticks the tree "
       "again from the root.")
 class AwaitUser(EngineBehaviour):
+    """``await_user``: the turn ends here."""
     def run(self) -> Status:
+        """Mark the turn as waiting for the user; RUNNING."""
         self.runtime.turn.waiting = True
         return Status.RUNNING
 
@@ -50,9 +54,11 @@ class Confirm(LLMCheck):
                            "description": "Check a JSON plan before executing it (the paper's baseline does not)."}},
       required=("prompt",), prompt_params=("prompt",), llm=True)
 class SinglePrompt(EngineBehaviour):
+    """``single_prompt``: the baseline where one LLM call answers the whole conversation."""
     START = re.compile(r"start the task for:?\s*['\"]?([^'\".!\n]+)", re.IGNORECASE)
 
     def run(self) -> Status:
+        """Ask the model, say its answer, and run the task it names or the plan it carries."""
         runtime = self.runtime
         reply = runtime.llm.text(self.path, runtime.messages(self, self.params["prompt"]), 600)
         spoken, plan = self._split(reply)

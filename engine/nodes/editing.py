@@ -24,7 +24,9 @@ from .base import PROMPT, EngineBehaviour, leaf
              Port("errors", "out", "Where to write why the edit cannot be done.", "plan_errors")),
       llm=True)
 class PlanEdit(EngineBehaviour):
+    """``plan_edit``: plan an edit of a known task from the actions' effects."""
     def run(self) -> Status:
+        """Plan the edit on the blackboard (or the model's, as JSON); SUCCESS with the plan written, else FAILURE."""
         domain = self.runtime.domain
         value = self.read("edit")
         if value is None and "prompt" in self.params:

@@ -7,6 +7,7 @@ from py_trees.common import Status
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.words import FILLER, OPS_WORDS
 from ..registry import Port
+from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
@@ -25,13 +26,15 @@ EDIT_WORDS = OPS_WORDS - {"with", "no", "just", "more", "hold", "leave", "change
            Port("offered", "in", "Key holding the tasks just offered (task dicts or ids); by default the tasks "
                                  "named in the robot's previous message.")))
 class GroundRequest(EngineBehaviour):
+    """``ground_request``: parse the request against the catalogue, with no LLM call."""
     def run(self) -> Status:
-        session, domain = self.runtime.session, self.runtime.domain
+        """Write the grounding of the latest message with its strict and lenient decisions; SUCCESS."""
+        conversation, domain = self.runtime.conversation(), self.runtime.domain
         offered = self.read("offered")
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
-        previous = _previous_robot(session.history)
-        grounding = ground(session.last_user_input, domain, offered=ids, previous=previous)
-        decision = decide(grounding, domain) or _answer(session.last_user_input, previous, domain)
+        previous = _previous_robot(conversation)
+        grounding = ground(conversation.user_input, domain, offered=ids, previous=previous)
+        decision = decide(grounding, domain) or _answer(conversation.user_input, previous, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
                               "lenient": lenient.as_dict() if lenient else None})
@@ -57,13 +60,12 @@ def _answer(text: str, previous: str | None, domain) -> Decision | None:
     return None
 
 
-def _previous_robot(history) -> str | None:
+def _previous_robot(conversation: Conversation) -> str | None:
     """The robot's message just before the user's latest one, if that is how the conversation stands (its
     first ``PREVIOUS_CHARS`` characters: offers are short, and a model's endless answer must not stall
     the next turn)."""
-    if len(history) >= 2 and history[-1].role == "user" and history[-2].role == "robot":
-        return history[-2].content[:PREVIOUS_CHARS]
-    return None
+    previous = conversation.previous_robot
+    return previous[:PREVIOUS_CHARS] if previous is not None else None
 
 
 @leaf("catalogue_guard", "condition",
@@ -80,7 +82,9 @@ def _previous_robot(history) -> str | None:
              Port("candidates", "out", "The candidate tasks (ambiguous).", "candidates"),
              Port("reason", "out", "Why it cannot be done, in words (infeasible).", "reason")))
 class CatalogueGuard(EngineBehaviour):
+    """``catalogue_guard``: succeed when grounding decided the given category."""
     def run(self) -> Status:
+        """SUCCESS, writing the task, edit, candidates and reason, when the decision is ``decides``."""
         wanted = self.params["decides"]
         reading = "lenient" if self.params.get("reading") == "lenient" else "decision"
         decision = (self.read("grounding") or {}).get(reading)
@@ -112,7 +116,9 @@ class CatalogueGuard(EngineBehaviour):
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "in", "The task about to be acted on (its items are accounted for).", "task")))
 class GroundingAccounts(EngineBehaviour):
+    """``grounding_accounts``: succeed when grounding accounts for every word of the request."""
     def run(self) -> Status:
+        """SUCCESS when nothing is left loose (or the model decides every node), else FAILURE."""
         if self.runtime.scorers.mode == "llm":  # the model decides every node (the paper's way, the oracle)
             self.runtime.note(self, unplaced={}, trusted="the model decides (scorers: llm)")
             return Status.SUCCESS

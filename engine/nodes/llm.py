@@ -68,7 +68,9 @@ def expected_answer(params: dict, category: str | None, labels: dict[str, bool])
              Port("reason", "out", "Also generate a one-sentence reason after the answer, in the same call, "
                                    "and store it here.")), llm=True)
 class LLMCheck(EngineBehaviour):
+    """``llm_check``: a yes/no question, decided against the node's threshold."""
     def run(self) -> Status:
+        """Decide from the scorer's evidence (head, prior or model), or by policy when it is uninformative."""
         evidence = self.runtime.scorers.yes_no(self, self.runtime)
         if evidence is not None and (evidence.informative or self.params.get("when_uninformative", "decide")
                                      == "decide"):
@@ -112,7 +114,9 @@ class LLMCheck(EngineBehaviour):
       ports=(Port("options_from", "in", "Key holding the list of options."),
              Port("output", "out", "Where to write the chosen option.", "choice")), llm=True)
 class LLMChoice(EngineBehaviour):
+    """``llm_choice``: the model picks one of several options by letter."""
     def run(self) -> Status:
+        """Write the option with the highest letter probability; SUCCESS."""
         options = self.params.get("options") or self.read("options_from") or []
         letters = [chr(ord("A") + i) for i in range(len(options))]
         listed = [{"letter": letter, "title": str(option)} for letter, option in zip(letters, options)]
@@ -136,7 +140,9 @@ class LLMChoice(EngineBehaviour):
       required=("prompt",), prompt_params=("prompt",), template_params=("fallback",),
       ports=(Port("output", "out", "Where to store the text.", "reply"),), llm=True)
 class LLMText(EngineBehaviour):
+    """``llm_text``: the model writes a text, guarded, with a fallback."""
     def run(self) -> Status:
+        """Write the model's text, or the fallback when the model may not write or its text fails the guard."""
         fallback = self.params.get("fallback")
         usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
         if fallback and not usable:
@@ -172,7 +178,9 @@ class LLMText(EngineBehaviour):
              Port("feedback", "in", "Key with the checker's messages from the last attempt.", "plan_errors")),
       llm=True)
 class LLMJson(EngineBehaviour):
+    """``llm_json``: the model writes a plan or an edit as JSON."""
     def run(self) -> Status:
+        """Write the model's JSON; FAILURE when the model may not write or its answer does not parse (fed back)."""
         domain = self.runtime.domain
         schema = plan_schema(domain) if self.params["schema"] == "plan" else edit_schema(domain)
         errors = self.read("feedback") or []

@@ -22,6 +22,7 @@ KNOWNO_QHAT = {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
 
 
 def task_dict(task) -> dict:
+    """A known task as the blackboard holds it: id, title, description."""
     return {"id": task.id, "title": task.title, "description": task.description}
 
 
@@ -76,7 +77,9 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
              Port("candidates", "out", "Tasks in the prediction set when it is not a singleton.", "candidates")),
       llm=True)
 class KnowNo(EngineBehaviour):
+    """``knowno``: the conformal prediction set over the known tasks."""
     def run(self) -> Status:
+        """SUCCESS with the task when the prediction set holds one; else FAILURE, the set's tasks as candidates."""
         runtime = self.runtime
         domain = runtime.domain
         probs, qhat, scorer, source, permutations = task_probabilities(self, self.params.get("top_k"))
@@ -125,7 +128,9 @@ def task_probabilities(node: EngineBehaviour, top_k: int | None):
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
       ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),), llm=True)
 class Shortlist(EngineBehaviour):
+    """``shortlist``: the tasks the request most likely means, to offer by name."""
     def run(self) -> Status:
+        """Write the prediction set's tasks, padded or cut to ``least``..``most``; SUCCESS."""
         domain = self.runtime.domain
         probs, qhat, scorer, source, _ = task_probabilities(self, None)
         ranked = [t for t in sorted(probs, key=probs.get, reverse=True) if t is not None]
@@ -147,7 +152,9 @@ class Shortlist(EngineBehaviour):
              Port("output", "out", "Where to copy the plan once it passes (e.g. the proposal awaiting "
                                    "confirmation), so a draft that fails never looks proposed.")))
 class ValidatePlan(EngineBehaviour):
+    """``validate_plan``: check a plan against the domain."""
     def run(self) -> Status:
+        """SUCCESS when the plan checks (written to output); else FAILURE, the problems written."""
         value = self.read("plan")
         plan = None
         try:
@@ -169,7 +176,9 @@ class ValidatePlan(EngineBehaviour):
       ports=(Port("task", "in", "Key of a known task id to run.", None),
              Port("plan", "in", "Key of a validated plan to run.", None)))
 class Execute(EngineBehaviour):
+    """``execute``: hand a known task or a validated plan to the executor."""
     def run(self) -> Status:
+        """Execute the task or plan and say so; FAILURE when there is none or the runtime refuses it."""
         domain = self.runtime.domain
         task_value = self.read("task") if "task" in self.params else None
         plan_value = self.read("plan") if "plan" in self.params else None

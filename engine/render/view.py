@@ -32,6 +32,7 @@ class View:
 
     @property
     def kind(self) -> str:
+        """The node's kind (composite, decorator, condition, action, subtree), or "unknown"."""
         return self.manifest.kind if self.manifest else "unknown"
 
 
@@ -54,6 +55,7 @@ def _view(spec: NodeSpec, tree: TreeSpec, registry: NodeRegistry, collapse: bool
 
 
 def expanded_view(tree: TreeSpec, registry: NodeRegistry, collapse: bool) -> View:
+    """The view of the whole tree, subtree uses expanded unless ``collapse``."""
     return _view(tree.root, tree, registry, collapse, ())
 
 
@@ -62,6 +64,7 @@ def expanded_view(tree: TreeSpec, registry: NodeRegistry, collapse: bool) -> Vie
 
 
 def category_of(view: View) -> str:
+    """How a node is drawn: its composite type, an (llm) condition or action, or its kind."""
     kind, manifest = view.kind, view.manifest
     if kind == "composite":
         return view.spec.type if view.spec.type in ("selector", "sequence", "parallel") else "composite"
@@ -71,6 +74,7 @@ def category_of(view: View) -> str:
 
 
 def scalar(value: Any) -> str:
+    """A parameter value as a label shows it (YAML spelling of booleans and null)."""
     if isinstance(value, bool):
         return str(value).lower()
     if value is None:
@@ -91,6 +95,7 @@ def excerpt(text: str, limit: int = EXCERPT) -> str:
 
 
 def prompt_of(view: View) -> str | None:
+    """The name of the node's prompt, or None."""
     manifest, params = view.manifest, view.spec.params
     if manifest is None:
         return None
@@ -138,10 +143,12 @@ def _detail(view: View) -> list[str]:
 
 
 def label_lines(view: View) -> list[str]:
+    """The node's label: its name, then its detail lines."""
     return [view.spec.name, *_detail(view)]
 
 
 def status_of(status: dict[str, Any] | None, path: str) -> str | None:
+    """The node's status at ``path`` in upper case, or None; EngineError when it is not a py_trees status."""
     if not status or path not in status:
         return None
     value = status[path]

@@ -39,6 +39,7 @@ class NodeFit:
 
 @dataclass
 class KnownoFit:
+    """A KNOWNO prompt's fitted q-hat, with its held-out coverage, set size and help rate."""
     qhat: float
     n: int
     prompt_hash: str
@@ -61,6 +62,7 @@ class TextFit:
 
 @dataclass
 class Calibration:
+    """A model's fitted thresholds and q-hats on one domain, as saved in its calibration file."""
     model: str
     domain: str
     epsilon: float
@@ -73,6 +75,7 @@ class Calibration:
     path: Path | None = None
 
     def save(self, path: Path) -> Path:
+        """Write the calibration as YAML to ``path`` (remembering it); the path."""
         data = asdict(self)
         data.pop("path")
         data = json.loads(json.dumps(data))  # tuples -> lists, for plain YAML
@@ -154,10 +157,12 @@ def model_slug(model: str) -> str:
 
 
 def calibration_path(domain_path: Path, model: str) -> Path:
+    """Where the calibration of ``model`` for the domain at ``domain_path`` lives."""
     return domain_path.parent / CALIBRATED_DIR / f"{model_slug(model)}.yaml"
 
 
 def data_hash(path: Path) -> str:
+    """A short hash of the file's bytes ("" when there is no file)."""
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16] if path.is_file() else ""
 
 
@@ -181,6 +186,7 @@ class Attached:
         return self._entry(self.calibration.nodes if self.calibration else {}, prompt)
 
     def qhat(self, prompt: str) -> tuple[KnownoFit | None, str]:
+        """The KNOWNO fit of ``prompt`` if it applies, and where the q-hat comes from."""
         return self._entry(self.calibration.knowno if self.calibration else {}, prompt)
 
     def _entry(self, table: dict[str, Any], prompt: str) -> tuple[Any, str]:

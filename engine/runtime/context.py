@@ -9,9 +9,11 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from ..config.prompts import PromptSet, render
+from ..config.spec import TreeSpec
 from ..domain import Domain, Task
 from ..domain.plan import Plan, check_plan
 from ..llm.base import Gateway
+from .calibration_data import Attached
 from .scoring import Scorers
 
 log = logging.getLogger("bt_action")
@@ -19,6 +21,7 @@ log = logging.getLogger("bt_action")
 
 @dataclass
 class Message:
+    """One message of the conversation: who said it, what, and when."""
     role: str  # "robot" or "user"
     content: str
     time: float
@@ -52,7 +55,9 @@ class Turn:
 class Executor(Protocol):
     """Runs what the tree decided: a known task or a validated plan (the robot program's side)."""
 
-    def execute(self, plan: Plan, task: Task | None, domain: Domain) -> None: ...
+    def execute(self, plan: Plan, task: Task | None, domain: Domain) -> None:
+        """Run the plan, which checks against the domain (the known task's steps when ``task`` is given)."""
+        ...
 
 
 class LogExecutor:
@@ -62,6 +67,7 @@ class LogExecutor:
         self.stream = stream
 
     def execute(self, plan: Plan, task: Task | None, domain: Domain) -> None:
+        """Log the steps and print them to the stream."""
         title = task.title if task else (plan.title or "new plan")
         log.info("executing %s: %s", title, "; ".join(plan.steps))
         stream = self.stream or sys.stderr
@@ -82,38 +88,69 @@ def _one_line(text: str) -> str:
     return _ROLE_PREFIX.sub(lambda m: f"{m.group(1)} -", " ".join(str(text).split()))
 
 
-class Runtime:
-    """The services one session gives its nodes (``setup(runtime=...)``)."""
+class Owner(Protocol):
+    """What a ``Runtime`` needs of the session that owns it. Nodes never see the owner: they read the
+    conversation, the calibration and the services through the ``Runtime``'s own members."""
 
-    def __init__(self, session: Any):
-        self.session = session
-        self.domain: Domain = session.domain
-        self.prompts: PromptSet | None = session.tree_spec.prompts
-        self.llm: Gateway = session.gateway
-        self.executor: Executor = session.executor
+    domain: Domain
+    domain_context: Any
+    tree_spec: TreeSpec
+    gateway: Gateway
+    executor: Any
+    scorers: Scorers
+    history: list[Message]
+
+    @property
+    def last_user_input(self) -> str:
+        """The user's latest message ("" before the first)."""
+        ...
+
+    def blackboard_values(self) -> dict[str, Any]:
+        """Every blackboard key the tree knows, with its value (None when unset)."""
+        ...
+
+    def add_message(self, role: str, content: str) -> None:
+        """Append a message to the conversation (and its transcript)."""
+        ...
+
+
+class Runtime:
+    """The services one session gives its nodes (``setup(runtime=...)``): the domain, prompts, LLM gateway,
+    executor, the conversation (``conversation()``) and the calibration (``calibration``, ``scorers``).
+    The session itself stays private to it."""
+
+    def __init__(self, owner: Owner):
+        self._owner = owner
+        self.domain: Domain = owner.domain
+        self.prompts: PromptSet | None = owner.tree_spec.prompts
+        self.llm: Gateway = owner.gateway
+        self.executor: Executor = owner.executor
         self.turn = Turn()
         self.shown: list[str] | None = None  # the steps of the plan the user was shown and may now accept
 
     def variables(self, node: Any, extra: dict[str, Any] | None = None) -> dict[str, Any]:
         """Template variables: history, user_input, domain, every blackboard key, and the node's extras."""
-        session = self.session
-        values = {"history": history_text(session.history), "user_input": session.last_user_input,
-                  "domain": session.domain_context, **session.blackboard_values()}
+        owner = self._owner
+        values = {"history": history_text(owner.history), "user_input": owner.last_user_input,
+                  "domain": owner.domain_context, **owner.blackboard_values()}
         values.update({name: None for name in node.manifest.template_vars})
         values.update(extra or {})
         return values
 
     def messages(self, node: Any, prompt: str, extra: dict[str, Any] | None = None) -> list[dict[str, str]]:
+        """The chat messages of ``prompt``, rendered with the node's variables."""
         return self.prompts.messages(prompt, self.variables(node, extra))
 
     def render(self, node: Any, template: str, extra: dict[str, Any] | None = None) -> str:
+        """``template`` rendered with the node's variables."""
         return render(template, self.variables(node, extra))
 
     def say(self, text: str, category: str | None = None) -> None:
+        """Add the robot's line (whitespace collapsed) to the turn and the history; set the turn's category if given."""
         text = " ".join(text.split())
         if text:
             self.turn.said.append(text)
-            self.session.add_message("robot", text)
+            self._owner.add_message("robot", text)
         if category:
             self.turn.category = category
 
@@ -156,19 +193,25 @@ class Runtime:
         self.shown = list(turn.proposal.steps) if said else None
 
     def note(self, node: Any, **details: Any) -> None:
+        """Add the node's details to the turn's trace."""
         self.turn.notes.append({"node": node.path, **details})
 
     def conversation(self) -> Conversation:
         """The conversation as nodes see it (history, the user's latest message, the robot's message before)."""
-        history = self.session.history
+        history = self._owner.history
         previous = history[-2].content if len(history) >= 2 and history[-1].role == "user" and \
             history[-2].role == "robot" else None
-        return Conversation(tuple(history), self.session.last_user_input, previous)
+        return Conversation(tuple(history), self._owner.last_user_input, previous)
 
     @property
     def scorers(self) -> Scorers:
         """Which evidence decides each yes/no and KNOWNO node (LLM, heads, grounding)."""
-        return self.session.scorers
+        return self._owner.scorers
+
+    @property
+    def calibration(self) -> Attached:
+        """The calibration the session runs with (fitted thresholds and q-hats, or none), as its scorers read it."""
+        return self.scorers.calibration
 
     def threshold(self, node: Any) -> tuple[float, str, bool]:
         """The LLM's threshold for a yes/no node, its source and whether the model is informative on it.

@@ -36,6 +36,7 @@ class Evidence:
 
     @property
     def decision(self) -> bool:
+        """Whether P(yes) reaches the threshold."""
         return self.p_yes >= self.threshold
 
 

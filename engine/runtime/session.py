@@ -10,6 +10,8 @@ from __future__ import annotations
 import json
 import time
 import traceback
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -72,17 +74,21 @@ class Reply:
 
     @property
     def llm_calls(self) -> int:
+        """The model calls made (cached answers not counted)."""
         return sum(1 for c in self.calls if not c.cached)
 
     @property
     def tokens(self) -> int:
+        """The prompt and completion tokens of every call."""
         return sum(c.prompt_tokens + c.completion_tokens for c in self.calls)
 
     @property
     def seconds(self) -> float:
+        """The time spent in model calls."""
         return sum(c.seconds for c in self.calls)
 
     def as_dict(self) -> dict[str, Any]:
+        """The reply as plain data."""
         return {"text": self.text, "category": self.category, "plan": self.plan, "task": self.task,
                 "done": self.done, "error": self.error, "proposal": self.proposal,
                 "proposal_problems": self.proposal_problems, "llm_calls": self.llm_calls, "tokens": self.tokens,
@@ -108,11 +114,13 @@ class Transcript:
             self._file = path.open("a", encoding="utf-8")
 
     def write(self, event: str, **data: Any) -> None:
+        """Append one event with its time."""
         if self._file:
             self._file.write(json.dumps({"event": event, "time": time.time(), **data}, default=str) + "\n")
             self._file.flush()
 
     def close(self) -> None:
+        """Close the file (further writes are dropped)."""
         if self._file:
             self._file.close()
             self._file = None
@@ -183,14 +191,17 @@ class Session:
 
     @property
     def last_user_input(self) -> str:
+        """The latest user message, or ""."""
         return next((m.content for m in reversed(self.history) if m.role == "user"), "")
 
     def add_message(self, role: str, content: str) -> None:
+        """Append a message to the history and the transcript."""
         message = Message(role, content, time.time())
         self.history.append(message)
         self.transcript.write("message", role=role, content=content)
 
     def blackboard_values(self) -> dict[str, Any]:
+        """Each key the tree writes and its value (None when unset)."""
         return {key: self._keys.get(key) if self._keys.exists(key) else None for key in self._key_names}
 
     @property
@@ -202,6 +213,30 @@ class Session:
     def set_value(self, key: str, value: Any) -> None:
         """Set a blackboard key of this session (calibration and tests set up a situation this way)."""
         self._keys.set(key, value)
+
+    def nodes(self) -> dict[str, Any]:
+        """The tree's nodes by path (calibration finds the nodes that ask each question here)."""
+        return dict(self.built.behaviours)
+
+    def situate(self, history: Sequence[tuple[str, str]], user: str | None = None) -> None:
+        """Start the conversation over from the greeting, then ``history`` ((role, text) pairs) and, given
+        ``user``, the user's latest message (the transcript is not touched)."""
+        self.history = [Message("robot", self.greeting, 0.0), *(Message(r, t, 0.0) for r, t in history),
+                        *([Message("user", user, 0.0)] if user is not None else [])]
+
+    @contextmanager
+    def probe(self, node_path: str, user: str, history: Sequence[tuple[str, str]] = ()) -> Iterator[Any]:
+        """Put one question to the node at ``node_path`` as it would meet it after ``history`` and ``user``:
+        yields the node; inside, the LLM has no call budget and scored answers must carry log-probabilities
+        (calibration needs them). The history, budget and log-probability requirement are restored after."""
+        gateway = self.gateway
+        saved = self.history, gateway.budget, gateway.require_logprobs
+        self.situate(history, user)
+        gateway.budget, gateway.require_logprobs = 10 ** 9, True
+        try:
+            yield self.built.behaviours[node_path]
+        finally:
+            self.history, gateway.budget, gateway.require_logprobs = saved
 
     def snapshot(self) -> dict[str, Any]:
         """The conversation as plain JSON data, for ``restore``: history, the blackboard values that are

@@ -22,7 +22,9 @@ class Encoder(Protocol):
     version: str
     dim: int
 
-    def embed(self, texts: list[str]) -> np.ndarray: ...
+    def embed(self, texts: list[str]) -> np.ndarray:
+        """The texts' unit vectors, one row each (``(len(texts), dim)``, float32)."""
+        ...
 
 
 class WordLlamaEncoder:
@@ -42,6 +44,7 @@ class WordLlamaEncoder:
         self.dim = 256
 
     def embed(self, texts: list[str]) -> np.ndarray:
+        """The texts' unit vectors, one row each."""
         if not texts:
             return np.zeros((0, self.dim), dtype=np.float32)
         vectors = np.asarray(self._model.embed(list(texts), norm=True), dtype=np.float32)
@@ -63,6 +66,7 @@ class CachedEncoder:
         self._seen: dict[str, np.ndarray] = {}
 
     def embed(self, texts: list[str]) -> np.ndarray:
+        """The texts' vectors, each text embedded once while the cache holds it."""
         missing = [t for t in dict.fromkeys(texts) if t not in self._seen]
         if missing:
             if len(self._seen) + len(missing) > self.size:

@@ -59,6 +59,7 @@ _TEXTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def domain_texts(domain: Domain, encoder: Encoder) -> DomainTexts:
+    """The domain's texts for ``encoder``, computed on first use."""
     key = _TEXTS.setdefault(domain, {})
     if encoder.name not in key:
         key[encoder.name] = DomainTexts(domain, encoder)

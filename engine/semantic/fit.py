@@ -37,6 +37,7 @@ class NoLLM(Backend):
     model = "none"
 
     def raw(self, node, messages, **kwargs):
+        """Raise: fitting heads must not ask a model."""
         raise LLMError("provider", f"fitting heads asked the LLM at {node}")
 
 
@@ -48,6 +49,7 @@ def situation(example: Example) -> Situation:
 
 @dataclass
 class Sample:
+    """One calibration example as the heads see it: its features, neighbours and embedding."""
     domain: Domain
     example: Example
     scalars: np.ndarray
@@ -66,6 +68,7 @@ class FitReport:
     oof: dict[str, dict[str, float]] = field(default_factory=dict)  # prompt -> example id -> OOF P(yes)
 
     def text(self) -> str:
+        """The report as a table for the terminal."""
         h = self.heads
         lines = [f"heads for {', '.join(h.trained_on)} (encoder {h.encoder}, {len(h.features)} features, "
                  f"seed {h.seed}; out-of-fold figures)",
@@ -83,6 +86,7 @@ class FitReport:
 
 
 def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
+    """Every calibration example of ``domains`` as a sample."""
     out = []
     for domain in domains:
         examples, _ = load_examples(domain)
@@ -238,13 +242,11 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
     the example's category (and, for a clear request, runs its task; for a change, proposes a plan that
     checks). Answers to a proposal are left out (their plan is not in the example)."""
     from ..evaluation.fit_llm import load_examples as _load
-    from ..runtime.context import Message
     from ..runtime.session import Session
 
     encoder = CachedEncoder(encoder or default_encoder())
     examples, _ = _load(domain)
     usable = [e for e in examples if e.category and "user_agrees" not in e.labels]
-    cats = np.array([e.category for e in usable])
     rng = np.random.default_rng(seed)
     order = rng.permutation(len(usable))
     parts = [order[i::k] for i in range(k)]
@@ -260,7 +262,7 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
             example = usable[i]
             with Session(tree, domain, _Refuse(), calibration=heads_alone(domain.name), heads=heads) as session:
                 session.scorers.use_bank(*bank)
-                session.history = [session.history[0], *(Message(r, t, 0.0) for r, t in example.history)]
+                session.situate(example.history)
                 reply = session.send(example.user)
             right = reply.category == example.category and (example.category != "clear" or
                                                             reply.task == example.task) and \

@@ -32,11 +32,13 @@ class Head:
         return 1.0 / (1.0 + np.exp(-np.clip(z, -40, 40)))
 
     def as_dict(self) -> dict[str, Any]:
+        """The head as plain data (rounded)."""
         return {"features": self.features, "intercept": round(float(self.intercept), 6),
                 "coef": _floats(self.coef), "mean": _floats(self.mean), "scale": _floats(self.scale)}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Head:
+        """The head from plain data; ValueError when its vectors are not usable."""
         coef, mean, scale = (np.asarray(data[k], dtype=np.float64) for k in ("coef", "mean", "scale"))
         if not (coef.ndim == mean.ndim == scale.ndim == 1 and len(coef) == len(mean) == len(scale)) \
                 or not np.all(scale > 0) or not np.all(np.isfinite(coef)):
@@ -85,6 +87,7 @@ def cross_fit(x: np.ndarray, y: np.ndarray, features: str, *, k: int = FOLDS, se
 
 
 def softmax(z: np.ndarray) -> np.ndarray:
+    """The softmax of ``z``."""
     z = z - z.max()
     e = np.exp(z)
     return e / e.sum()

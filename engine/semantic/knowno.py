@@ -37,11 +37,13 @@ class TaskModel:
         return out
 
     def as_dict(self) -> dict[str, Any]:
+        """The task model as plain data (rounded)."""
         return {"beta": self.beta, "none": self.none.as_dict(),
                 "prototypes": {t: [round(float(v), 5) for v in p] for t, p in self.prototypes.items()}}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> TaskModel:
+        """The task model from plain data; ValueError when ``beta`` is out of range."""
         prototypes = {str(t): np.asarray(v, dtype=np.float64) for t, v in (data.get("prototypes") or {}).items()}
         beta = float(data["beta"])
         if not 0 < beta < 1000:

@@ -36,12 +36,14 @@ class NodeHead:
     accuracy: float | None = None
 
     def as_dict(self) -> dict[str, Any]:
+        """The node head as plain data."""
         return {"threshold": self.threshold, "n": self.n, "auc": self.auc,
                 "auc_ci": list(self.auc_ci) if self.auc_ci else None, "informative": self.informative,
                 "accuracy": self.accuracy, "head": self.head.as_dict()}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> NodeHead:
+        """The node head from plain data."""
         ci = data.get("auc_ci")
         return cls(Head.from_dict(data["head"]), _probability(data["threshold"]), int(data["n"]),
                    None if data.get("auc") is None else float(data["auc"]),
@@ -62,11 +64,13 @@ class KnownoHead:
     help_rate: float | None = None
 
     def as_dict(self) -> dict[str, Any]:
+        """The KNOWNO head as plain data."""
         return {"qhat": self.qhat, "n": self.n, "coverage": self.coverage, "set_size": self.set_size,
                 "clear_set_size": self.clear_set_size, "help_rate": self.help_rate, "model": self.model.as_dict()}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> KnownoHead:
+        """The KNOWNO head from plain data."""
         figures = {k: None if data.get(k) is None else float(data[k])
                    for k in ("coverage", "set_size", "clear_set_size", "help_rate")}
         return cls(TaskModel.from_dict(data["model"]), _probability(data["qhat"]), int(data["n"]), **figures)
@@ -95,9 +99,11 @@ class HeadSet:
 
     @property
     def is_prior(self) -> bool:
+        """Whether this is the cross-domain prior (the shipped one, or fitted on several domains)."""
         return self.path == PRIOR_PATH or len(self.trained_on) > 1
 
     def save(self, path: Path, command: str) -> Path:
+        """Write the heads as YAML to ``path`` (remembering it), naming ``command`` in the header; the path."""
         data = {"encoder": self.encoder, "trained_on": self.trained_on, "data_hash": self.data_hash,
                 "date": self.date, "seed": self.seed, "features": self.features,
                 "nodes": {k: v.as_dict() for k, v in self.nodes.items()},
@@ -135,6 +141,7 @@ class HeadSet:
 
     @property
     def uses_neighbours(self) -> bool:
+        """Whether the features end with the neighbour features."""
         return self.features[-len(NEIGHBOURS):] == list(NEIGHBOURS)
 
 

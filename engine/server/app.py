@@ -14,6 +14,7 @@ import json
 import logging
 import re
 from http.cookies import SimpleCookie
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs
@@ -40,6 +41,7 @@ COOKIE = "bt_action_key"
 
 
 def error_response(status: int, code: str, message: str, headers: dict[str, str] | None = None) -> JSONResponse:
+    """The API's JSON error body with its status."""
     return JSONResponse({"error": {"status": status, "code": code, "message": message}}, status, headers)
 
 
@@ -110,6 +112,7 @@ class BearerAuth:
         self.app, self.key = app, key
 
     async def __call__(self, scope: dict, receive: Any, send: Any) -> None:
+        """Pass the request on when the bearer token matches; else 401 (HTTP) or close 4401 (WebSocket)."""
         if self.key is None or scope["type"] not in ("http", "websocket"):
             return await self.app(scope, receive, send)
         token = _token(scope)
@@ -127,7 +130,9 @@ class BearerAuth:
 def create_app(config: ServerConfig) -> Starlette:
     """The app: live sessions, or with ``config.transcript`` a read-only view of that transcript."""
     viewing = config.transcript is not None
-    if viewing:
+    timeline: dict[str, Any] | None
+    service: Service | None
+    if config.transcript is not None:
         timeline = _read_transcript(config.transcript)
         tree = config.tree if config.tree is not None else timeline["header"].get("tree")
         try:
@@ -152,9 +157,13 @@ def create_app(config: ServerConfig) -> Starlette:
                              "live_sessions": len(service.live) if service else 0})
 
     async def info(request: Request) -> Response:
-        model = timeline["header"].get("model") if viewing else config.backend.model
+        if timeline is not None:  # viewing
+            model, domain = timeline["header"].get("model"), timeline["header"].get("domain")
+        else:
+            assert service is not None and config.backend is not None  # serving
+            model, domain = config.backend.model, service.domain.name
         return JSONResponse({"mode": "view" if viewing else "serve", "tree": view.spec.name if view.spec else None,
-                             "domain": timeline["header"].get("domain") if viewing else service.domain.name,
+                             "domain": domain,
                              "model": model, "nodes": view.nodes, "diagram": view.svg is not None,
                              "transcript": str(config.transcript) if viewing else None})
 
@@ -170,6 +179,7 @@ def create_app(config: ServerConfig) -> Starlette:
         return JSONResponse(timeline)
 
     async def sessions(request: Request) -> Response:
+        assert service is not None and view.spec is not None and config.backend is not None  # serving
         if request.method == "GET":
             return JSONResponse({"sessions": await service.run(service.store.ids)})
         body = await read_json(request, config.max_body)
@@ -181,6 +191,7 @@ def create_app(config: ServerConfig) -> Starlette:
                              "warnings": live.session.warnings}, 201)
 
     async def session(request: Request) -> Response:
+        assert service is not None  # routed only when serving
         sid = request.path_params["sid"]
         if request.method == "DELETE":
             await service.delete(sid)
@@ -188,12 +199,14 @@ def create_app(config: ServerConfig) -> Starlette:
         return JSONResponse(await service.describe(sid))
 
     async def messages(request: Request) -> Response:
+        assert service is not None  # routed only when serving
         sid = request.path_params["sid"]
         service._check_id(sid)
         text, message_id = _message_fields(await read_json(request, config.max_body), config.max_text)
         return JSONResponse(await service.send(sid, text, message_id))
 
     async def ticks(request: Request) -> Response:
+        assert service is not None  # routed only when serving
         sid = request.path_params["sid"]
         service._check_id(sid)
         if not await service.run(service.store.exists, sid):
@@ -201,6 +214,7 @@ def create_app(config: ServerConfig) -> Starlette:
         return JSONResponse({"ticks": await service.run(service.store.ticks, sid)})
 
     async def events(websocket: WebSocket) -> None:
+        assert service is not None  # routed only when serving
         sid = websocket.path_params["sid"]
         if not SESSION_ID.fullmatch(sid) or not await service.run(service.store.exists, sid):
             await websocket.close(code=4404, reason="unknown session")
@@ -260,8 +274,9 @@ def create_app(config: ServerConfig) -> Starlette:
                    Route("/sessions/{sid}/messages", messages, methods=["POST"]),
                    Route("/sessions/{sid}/ticks", ticks),
                    WebSocketRoute("/sessions/{sid}/events", events)]
-    app = Starlette(routes=routes, lifespan=lifespan, exception_handlers={
-        ApiError: api_error, HTTPException: http_error, Exception: server_error})
+    # Each handler takes the exception class it is registered for; Starlette's type wants ``Exception``.
+    handlers: dict[Any, Callable[..., Any]] = {ApiError: api_error, HTTPException: http_error, Exception: server_error}
+    app = Starlette(routes=routes, lifespan=lifespan, exception_handlers=handlers)
     app.state.service = service
     app.add_middleware(BearerAuth, key=config.api_key)
     return app

@@ -52,6 +52,7 @@ class PromptCapture(Backend):
         self.prompts: dict[str, list[dict[str, str]]] = {}
 
     def raw(self, node: str, messages: list[dict[str, str]], **options: Any) -> Raw:
+        """The inner back end's answer, keeping the messages by node."""
         self.prompts[node] = messages
         return self.inner.raw(node, messages, **options)
 
@@ -62,9 +63,10 @@ class TickRecorder:
     ``turn`` numbers the user turn (set it before ``send``); ``events`` holds the ticks of the current turn.
     """
 
-    def __init__(self, session: Any, listener: Callable[[dict[str, Any]], None] | None = None):
+    def __init__(self, session: Any, listener: Callable[[dict[str, Any]], object] | None = None):
         self.session, self.listener = session, listener
-        self.turn, self.events = 0, []
+        self.turn = 0
+        self.events: list[dict[str, Any]] = []
         backend = session.gateway.backend
         self.capture = backend if isinstance(backend, PromptCapture) else None
         self._before: dict[str, Any] = {}
@@ -75,6 +77,7 @@ class TickRecorder:
         tree.add_post_tick_handler(self._post)
 
     def start(self, turn: int) -> None:
+        """Start recording the ticks of turn ``turn``."""
         self.turn, self.events = turn, []
 
     def _values(self) -> dict[str, Any]:

@@ -58,6 +58,7 @@ class QuietExecutor:
     """Runs nothing: the robot program executes the plan it gets in the reply; the server only logs it."""
 
     def execute(self, plan: Any, task: Any, domain: Any) -> None:
+        """Log what was executed."""
         log.info("executed %s: %s", task.id if task else plan.title or "plan", "; ".join(plan.steps))
 
 
@@ -72,16 +73,19 @@ class Hub:
         self.queues: dict[str, set[asyncio.Queue]] = {}
 
     def subscribe(self, sid: str) -> asyncio.Queue:
+        """A new queue of the session's events."""
         queue: asyncio.Queue = asyncio.Queue(self.LIMIT)
         self.queues.setdefault(sid, set()).add(queue)
         return queue
 
     def unsubscribe(self, sid: str, queue: asyncio.Queue) -> None:
+        """Stop sending the session's events to ``queue``."""
         self.queues.get(sid, set()).discard(queue)
         if not self.queues.get(sid):
             self.queues.pop(sid, None)
 
     def publish(self, sid: str, event: dict[str, Any]) -> None:
+        """Queue the event for each subscriber; one too slow gets None and is dropped."""
         for queue in list(self.queues.get(sid, ())):
             try:
                 queue.put_nowait(event)
@@ -120,9 +124,11 @@ class Service:
         self.loop: asyncio.AbstractEventLoop | None = None
 
     async def run(self, fn: Any, *args: Any) -> Any:
+        """Run ``fn(*args)`` in the worker pool."""
         return await asyncio.get_running_loop().run_in_executor(self.pool, fn, *args)
 
     def close(self) -> None:
+        """Stop the pool, close every live session and the store."""
         self.pool.shutdown(wait=True)
         for live in self.live.values():
             with _BUILD_LOCK:
@@ -133,13 +139,19 @@ class Service:
     # ---- building (in the pool) ----
 
     def _session(self, sid: str, transcript: Path | None) -> tuple[Session, TickRecorder]:
+        spec, backend = self.view.spec, self.config.backend
+        assert spec is not None and backend is not None  # serving: ServerConfig.tree and .backend are set
         with _BUILD_LOCK:
-            session = Session(self.view.spec, self.domain, PromptCapture(self.config.backend),
+            session = Session(spec, self.domain, PromptCapture(backend),
                               executor=QuietExecutor(), transcript=transcript, budget=self.config.budget,
                               turn_timeout=self.config.turn_timeout, registry=self.view.registry)
         loop = self.loop
-        recorder = TickRecorder(session, lambda event: loop.call_soon_threadsafe(
-            self.hub.publish, sid, {**event, "session": sid}))
+
+        def publish(event: dict[str, Any]) -> None:
+            assert loop is not None  # set by the app's lifespan before any session is made
+            loop.call_soon_threadsafe(self.hub.publish, sid, {**event, "session": sid})
+
+        recorder = TickRecorder(session, publish)
         return session, recorder
 
     def _create(self) -> Live:
@@ -147,6 +159,7 @@ class Service:
         path = self.state_dir / "transcripts" / f"{sid}.jsonl"
         session, recorder = self._session(sid, path)
         snapshot = session.snapshot()
+        assert self.view.spec is not None  # serving: ServerConfig.tree is set
         self.store.create(sid, self.view.spec.name, self.domain.name, snapshot, str(path), path.stat().st_size)
         return Live(sid, session, recorder, 0, len(snapshot["history"]))
 
@@ -191,6 +204,7 @@ class Service:
             raise ApiError(404, "unknown_session", f"no session '{sid[:40]}': session ids are 32 hex digits")
 
     async def create(self) -> Live:
+        """A new live session."""
         live = await self.run(self._create)
         self.live[live.id] = live
         await self._evict()
@@ -263,19 +277,21 @@ class Service:
         return data
 
     async def describe(self, sid: str) -> dict[str, Any]:
+        """The session's record, messages and state as the API returns them; 404 when unknown."""
         self._check_id(sid)
         record = await self.run(self.store.load, sid)
         if record is None:
             raise ApiError(404, "unknown_session", f"no session '{sid}'")
         live = self.live.get(sid)
         return {"id": sid, "created": record.created, "tree": record.tree, "domain": record.domain,
-                "model": self.config.backend.model, "turns": record.turns,
+                "model": self.config.backend.model if self.config.backend else None, "turns": record.turns,
                 "messages": await self.run(self.store.messages, sid),
                 "blackboard": record.state.get("blackboard", {}), "pending_proposal": record.state.get("shown"),
                 "interrupted": record.pending if not (live and live.lock.locked()) else None,
                 "busy": bool(live and live.running), "transcript": record.transcript}
 
     async def delete(self, sid: str) -> None:
+        """Drop the session, live and stored."""
         live = await self.get(sid)
         async with live.lock:
             await self.run(self._drop, live)

@@ -63,6 +63,7 @@ class Store:
             self._db.executescript(SCHEMA)
 
     def close(self) -> None:
+        """Close the database."""
         with self._lock:
             self._db.close()
 
@@ -96,6 +97,7 @@ class Store:
                      *self._message_rows(session, 0, 0, snapshot["history"])])
 
     def load(self, session: str) -> Record | None:
+        """The stored session with its history and pending turn, or None."""
         rows = self._rows("SELECT id, created, tree, domain, state, transcript, transcript_pos, turns FROM sessions "
                           "WHERE id = ?", (session,))
         if not rows:
@@ -108,9 +110,11 @@ class Store:
                       {"message_id": pending[0][0], "text": pending[0][1]} if pending else None)
 
     def exists(self, session: str) -> bool:
+        """Whether the session is stored."""
         return bool(self._rows("SELECT 1 FROM sessions WHERE id = ?", (session,)))
 
     def ids(self) -> list[str]:
+        """The stored session ids, oldest first."""
         return [r[0] for r in self._rows("SELECT id FROM sessions ORDER BY created")]
 
     def done_turn(self, session: str, message_id: str) -> dict[str, Any] | None:
@@ -142,10 +146,12 @@ class Store:
         return [tick for (ticks,) in rows for tick in json.loads(ticks)]
 
     def messages(self, session: str) -> list[dict[str, Any]]:
+        """The session's messages in order, with their turn."""
         rows = self._rows("SELECT seq, turn, role, content, time FROM messages WHERE session = ? ORDER BY seq",
                           (session,))
         return [{"seq": s, "turn": t, "role": r, "content": c, "time": at} for s, t, r, c, at in rows]
 
     def delete(self, session: str) -> None:
+        """Delete the session with its messages and turns."""
         self._write([(f"DELETE FROM {table} WHERE {column} = ?", (session,))
                      for table, column in (("turns", "session"), ("messages", "session"), ("sessions", "id"))])
