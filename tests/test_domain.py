@@ -11,6 +11,8 @@ from jsonschema import Draft202012Validator
 
 from engine.domain import (Action, Domain, Param, available_domains, check_domain_file, load_domain, parse_call,
                            resolve_domain)
+from engine.domain.plan import Plan, check_plan
+from engine.domain.simulation import Run, run
 from engine.errors import ConfigErrors
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -47,26 +49,19 @@ def kitchen() -> Domain:
 
 
 # --------------------------------------------------------------------------------------------------
-# A tiny stock simulation (the real one is engine/domain/plan.py's business)
+# The stock simulation is the engine's own (engine/domain/simulation.py, which check_plan runs)
 
 
-class Shortage(Exception):
-    pass
+def simulate(domain: Domain, calls: list[tuple[str, list]]) -> Run:
+    """Replay calls (action name, arguments) against the domain's stock with the engine's simulation."""
+    return run([(domain.actions[name], args) for name, args in calls], domain.items)
 
 
-def simulate(domain: Domain, calls: list[tuple[str, list]]) -> dict[str, int]:
-    """Run calls against the domain's stock; raise Shortage when an item is used before it exists."""
-    stock = {name: item.stock for name, item in domain.items.items()}
-    for number, (name, args) in enumerate(calls, 1):
-        consumes, produces = domain.actions[name].bind(args)
-        for item, amount in consumes.items():
-            if stock[item] < amount:
-                raise Shortage(f"step {number} {name}{tuple(args)}: needs {amount} {item}, "
-                               f"has {stock[item]}")
-            stock[item] -= amount
-        for item, amount in produces.items():
-            stock[item] += amount
-    return stock
+def first_shortage(domain: Domain, calls: list[tuple[str, list]]) -> str:
+    """The item of the first step that uses more of an item than there is (the test fails if none does)."""
+    shortages = simulate(domain, calls).shortages
+    assert shortages, "no step is short of anything"
+    return shortages[0].item
 
 
 def task_calls(domain: Domain, task_id: str) -> list[tuple[str, list]]:
@@ -159,7 +154,10 @@ def test_every_task_parses_checks_and_simulates(kitchen, task_id):
         assert step.pointer == f"/tasks/{task_id}/steps/{index}"
     assert task.steps[-1].action in kitchen.plan_end
     assert len(task.steps) <= kitchen.limits.max_steps
-    final = simulate(kitchen, task_calls(kitchen, task_id))
+    assert check_plan(Plan([step.text for step in task.steps]), kitchen).messages() == []
+    result = simulate(kitchen, task_calls(kitchen, task_id))
+    assert result.shortages == []  # nothing is used before it exists
+    final = result.stock
     # Quantities add up: nothing cooked or toasted is left over and the tools are put back.
     leftovers = {name: n for name, n in final.items()
                  if n and kitchen.items[name].kind in ("prepared", "toast", "equipment")}
@@ -170,21 +168,19 @@ def test_simulation_catches_the_reference_inconsistencies(kitchen):
     # The reference's avocado toast: grills 2 sausages, plates 1, never plates the toast.
     reference = [("toast_bread", [1]), ("grill_sausages", [2]), ("spread_on_bread", ["avocado"]),
                  ("place_on_plate", ["grilled_sausages", 1]), ("serve", [])]
-    final = simulate(kitchen, reference)
-    assert final["grilled_sausages"] == 1 and final["avocado_toast"] == 1
+    result = simulate(kitchen, reference)
+    assert result.shortages == []
+    assert result.stock["grilled_sausages"] == 1 and result.stock["avocado_toast"] == 1
     # The reference's quesadilla plates the tortilla before cooking it.
-    with pytest.raises(Shortage, match="prepared_tortilla"):
-        simulate(kitchen, [("heat_beans", [1]), ("prepare_tortilla", [1]),
-                           ("place_on_plate", ["prepared_tortilla", 1]),
-                           ("place_on_plate", ["heated_beans", 1]), ("place_on_plate", ["cheese", 1]),
-                           ("cook_quesadilla", []), ("place_on_plate", ["cooked_quesadilla", 1])])
+    assert first_shortage(kitchen, [("heat_beans", [1]), ("prepare_tortilla", [1]),
+                                    ("place_on_plate", ["prepared_tortilla", 1]),
+                                    ("place_on_plate", ["heated_beans", 1]), ("place_on_plate", ["cheese", 1]),
+                                    ("cook_quesadilla", []), ("place_on_plate", ["cooked_quesadilla", 1])]) \
+        == "prepared_tortilla"
     # Plating a fried egg that was never fried; vacuuming without the supplies.
-    with pytest.raises(Shortage, match="fried_egg"):
-        simulate(kitchen, [("place_on_plate", ["fried_egg", 1])])
-    with pytest.raises(Shortage, match="cleaning_supplies"):
-        simulate(kitchen, [("vacuum_floor", [])])
-    with pytest.raises(Shortage, match="sandwich"):
-        simulate(kitchen, [("cook_bacon", [1]), ("place_on_sandwich", ["fried_bacon", 1])])
+    assert first_shortage(kitchen, [("place_on_plate", ["fried_egg", 1])]) == "fried_egg"
+    assert first_shortage(kitchen, [("vacuum_floor", [])]) == "cleaning_supplies"
+    assert first_shortage(kitchen, [("cook_bacon", [1]), ("place_on_sandwich", ["fried_bacon", 1])]) == "sandwich"
 
 
 def test_bind_resolves_params_templates_and_adds_collisions(kitchen):
@@ -428,7 +424,8 @@ def test_tiny_domain_is_valid(tmp_path, monkeypatch):
     domain = load_domain(tmp_path)
     assert domain.limits.max_quantity == 10 and domain.limits.max_steps == 30  # defaults
     assert domain.items["fried_egg"].stock == 0 and domain.items["egg"].synonyms == ()
-    assert simulate(domain, task_calls(domain, "egg"))["egg"] == 1
+    result = simulate(domain, task_calls(domain, "egg"))
+    assert result.shortages == [] and result.stock["egg"] == 1
 
 
 @pytest.mark.parametrize("old, new, expected", [
