@@ -37,7 +37,8 @@ def check_domain(doc: Document) -> list[ConfigError]:
     for name, raw in raw_actions.items():
         found = _check_action(doc, pointer_join("/actions", name), raw, items, kinds, limits)
         errors += found
-        if found or actions[name] is None or not _sound_effects(actions[name]):
+        action = actions[name]
+        if found or action is None or not _sound_effects(action):
             unsound.add(name)
 
     end_with: list[str] = []
@@ -89,12 +90,17 @@ class Simulation:
             return []
         from .simulation import flow_problems
 
-        problems = flow_problems(texts, [(self.actions[n], a) for n, a in calls], self.actions, self.items,
+        problems = flow_problems(texts, [(self._action(n), a) for n, a in calls], self.actions, self.items,
                                  self.use_up)
         return [doc.error(f"{base}/steps/{p.step - 1}", p.message, p.hint) for p in problems]
 
+    def _action(self, name: str) -> Action:
+        action = self.actions[name]
+        assert action is not None, name  # a malformed action (None) is unsound: never simulated
+        return action
+
     def _items(self, name: str, args: list[Arg]) -> set[str]:
-        consumes, produces = self.actions[name].bind(args)
+        consumes, produces = self._action(name).bind(args)
         return set(consumes) | set(produces)
 
 
@@ -299,7 +305,7 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
                 continue
             name, _, problems = check_call(text, actions, items)
             last = name
-            clean = clean and not problems and actions.get(name) is not None
+            clean = clean and not problems and name is not None and actions.get(name) is not None
             for problem in problems:
                 errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
         if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:

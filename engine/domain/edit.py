@@ -3,6 +3,7 @@ planner applies. One shape for all three, so each can be tested against the othe
 
 from __future__ import annotations
 
+import builtins
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,7 +37,7 @@ class Edit:
         """Whether the edit asks for no change at all."""
         return not (self.remove or self.add or self.swap or self.scale or self.set or self.then)
 
-    def items(self) -> set[str]:
+    def items(self) -> builtins.set[str]:  # the field ``set`` shadows the builtin in the class body
         """Every item the edit names (``*`` excluded)."""
         named = {*self.remove, *self.add, *self.scale, *self.set}
         for old, new in self.swap:

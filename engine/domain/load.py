@@ -45,7 +45,9 @@ def _build(doc: Document) -> Domain:
     data = doc.data
     persona = data["persona"]
     items = {name: build_item(name, raw) for name, raw in data["items"].items()}
-    actions = {name: build_action(name, raw) for name, raw in data["actions"].items()}
+    # The checks passed: every action builds.
+    actions = {name: action for name, raw in data["actions"].items()
+               if (action := build_action(name, raw)) is not None}
     tasks = {}
     for task_id, raw in data["tasks"].items():
         base = pointer_join("/tasks", task_id)

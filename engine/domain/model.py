@@ -41,7 +41,7 @@ class Limits:
 class Item:
     """Something the robot uses or makes: its kind, description, synonyms and starting stock."""
     name: str
-    kind: str
+    kind: str | None  # None only while checking a file whose item has no (known) kind
     description: str
     synonyms: tuple[str, ...] = ()
     stock: int = 0
@@ -352,9 +352,10 @@ def build_action(name: str, raw: Any) -> Action | None:
     if not isinstance(raw_params, list):
         return None
     params = [build_param(p) for p in raw_params]
-    if any(p is None for p in params):
+    built = [p for p in params if p is not None]
+    if len(built) != len(params):
         return None
-    return Action(name, str(raw.get("description", "")), tuple(params),
+    return Action(name, str(raw.get("description", "")), tuple(built),
                   dict(mapping(raw.get("consumes"))), dict(mapping(raw.get("produces"))))
 
 

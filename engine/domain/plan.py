@@ -13,7 +13,7 @@ from ..errors import brief
 from .calls import parse_call
 from .edit import ALL
 from .model import Domain
-from .simulation import PlanProblem, flow_problems
+from .simulation import Call, PlanProblem, flow_problems
 
 
 @dataclass
@@ -111,7 +111,7 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
     if len(plan.steps) > domain.limits.max_steps:
         problems.append(PlanProblem(0, f"the plan has {len(plan.steps)} steps; at most "
                                    f"{domain.limits.max_steps} are allowed"))
-    calls = []
+    calls: list[Call | None] = []  # None: a step that does not parse or check
     for index, text in enumerate(plan.steps, 1):
         found = domain.check_call(text)
         problems += [PlanProblem(index, f"{text}: {p.message}", p.hint) for p in found]

@@ -24,7 +24,7 @@ from collections.abc import Sequence
 from ..errors import EngineError, did_you_mean
 from .calls import Arg
 from .edit import ALL, Edit
-from .model import Action, Domain, Task, allowed_items, resolve_item_ref
+from .model import Action, Domain, Param, Task, allowed_items, resolve_item_ref
 from .plan import Plan, check_plan
 from .simulation import makers, over_limits, run, users
 
@@ -160,7 +160,7 @@ class Planner:
 
     def _placers_of(self, item: str) -> list[Action]:
         return [a for a in self.placers
-                if item in allowed_items(a.params[_placing(a)[0]], self.domain.items)]
+                if item in allowed_items(a.params[_placer_spot(a)[0]], self.domain.items)]
 
     # -- edits ------------------------------------------------------------------------------------
 
@@ -179,7 +179,7 @@ class Planner:
     def _drop(self, steps: list[PlanStep], item: str) -> tuple[list[PlanStep], PlanStep | None]:
         """The steps left without ``item`` and what was made from it (unbalanced), and the first dropped
         step that made something else from it."""
-        gone, instead = {item}, {}  # instead: made item -> the item that takes its place
+        gone, instead = {item}, dict[str, str]()  # instead: made item -> the item that takes its place
         kept, needs = [], None
         for name, args in steps:
             step = (name, self._substitute(name, args, instead))
@@ -266,7 +266,7 @@ class Planner:
         and leads to a balanced plan."""
         errors = []
         for action in dict.fromkeys(a for a in actions if a in self._placers_of(item)):
-            spot = _placing(action)
+            spot = _placer_spot(action)
             args = self._defaults(action, steps)
             args[spot[0]], args[spot[1]] = item, 1
             try:
@@ -282,7 +282,7 @@ class Planner:
         used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
         if used is not None and len(used) == len(action.params):
             return used
-        return [p.min if p.type == "number" else next(iter(allowed_items(p, self.domain.items)), p.name)
+        return [_low(p) if p.type == "number" else next(iter(allowed_items(p, self.domain.items)), p.name)
                 for p in action.params]
 
     def set(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
@@ -292,7 +292,8 @@ class Planner:
             if self.mentions(steps, item):
                 raise self._fixed(item)
             return self.add(steps, item, count)
-        spots = [i for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form]
+        counts = {i: p[1] for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form}
+        spots = list(counts)  # the steps placing it; counts: -> the index of their count
         if not spots:  # what the task leaves at the end: make more or fewer of it
             maker = max(i for i, s in enumerate(steps) if self.net(s).get(form, 0) > 0)
             return self.balance(self._resize(steps, maker, form, count - self.remaining(steps, form)))
@@ -301,7 +302,7 @@ class Planner:
         for i, step in enumerate(steps):
             if i in spots:
                 share = shares[spots.index(i)]
-                out += self._sized(step, self.placement(step)[1], share) if share else []
+                out += self._sized(step, counts[i], share) if share else []
             else:
                 out.append(step)
         return self.balance(out)
@@ -320,9 +321,9 @@ class Planner:
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.type == "number"]
             if numbers:
-                scaled = tuple(max(params[i].min, round_count(a * factor)) if i in numbers else a
+                scaled = tuple(max(_low(params[i]), round_count(float(a) * factor)) if i in numbers else a
                                for i, a in enumerate(args))
-                out += self._sized((name, scaled), numbers[0], scaled[numbers[0]])
+                out += self._sized((name, scaled), numbers[0], int(scaled[numbers[0]]))
             elif any(v > 0 for v in self.net((name, args)).values()):
                 out += [(name, args)] * round_count(factor)
             else:
@@ -350,7 +351,7 @@ class Planner:
         param = self.domain.actions[step[0]].params[index]
         out = []
         while count > 0:
-            part = min(count, param.max)
+            part = min(count, _high(param))
             out.append((step[0], step[1][:index] + (part,) + step[1][index + 1:]))
             count -= part
         return out
@@ -369,7 +370,7 @@ class Planner:
             return steps[:index] + steps[index + 1:]
         k = [p.name for p in action.params].index(quantity)
         count = int(args[k]) + delta
-        if count < action.params[k].min:
+        if count < _low(action.params[k]):
             return steps[:index] + steps[index + 1:]
         return steps[:index] + self._sized(steps[index], k, count) + steps[index + 1:]
 
@@ -408,7 +409,8 @@ class Planner:
         for action, values in makers(item, self.domain.actions, self.domain.items):
             args: list[Arg] = []
             for param in action.params:
-                choices = allowed_items(param, self.domain.items) if param.type == "item" else [param.min]
+                choices: list[Arg] = (list(allowed_items(param, self.domain.items)) if param.type == "item"
+                                      else [_low(param)])
                 if param.name in values:
                     args.append(values[param.name])
                 elif len(choices) == 1:
@@ -418,6 +420,25 @@ class Planner:
             else:
                 return action.name, tuple(args)
         return None
+
+
+def _low(param: Param) -> int:
+    """A number parameter's ``min`` (the domain schema requires it)."""
+    assert param.min is not None, param.name
+    return param.min
+
+
+def _high(param: Param) -> int:
+    """A number parameter's ``max`` (the domain schema requires it)."""
+    assert param.max is not None, param.name
+    return param.max
+
+
+def _placer_spot(action: Action) -> tuple[int, int]:
+    """``_placing`` of an action known to place an item (one of ``Planner.placers``)."""
+    spot = _placing(action)
+    assert spot is not None, action.name
+    return spot
 
 
 def _placing(action: Action) -> tuple[int, int] | None:

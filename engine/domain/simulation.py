@@ -274,7 +274,9 @@ def _leftover(left: Leftover, texts: Sequence[str], result: Run, actions, items)
     broken = next((n for n in range(len(texts), left.step, -1) if result.effects[n - 1] is None
                    and _may(texts[n - 1], left.item, "consumes", actions, items)), None)
     found = [template(a, v) for a, v in users(left.item, actions, items)]
-    made_here = result.effects[left.step - 1][1].get(left.item, 0)
+    effects = result.effects[left.step - 1]
+    assert effects is not None  # the step that made the leftover ran
+    made_here = effects[1].get(left.item, 0)
     fewer = "make fewer" if made_here > left.amount else "remove this step"
     if broken:
         hint = f"step {broken}, {texts[broken - 1]}, is wrong and may be meant to use it: fix step {broken}"

@@ -162,7 +162,7 @@ def _placeholder(item: str, task_id: str, domain: Domain) -> str | None:
     for step in domain.tasks[task_id].steps:
         for param, arg in zip(domain.actions[step.action].params, step.args):
             if param.type == "item" and arg in domain.items and (not param.kinds or kind in param.kinds) and \
-                    domain.items[arg].kind == kind:
+                    domain.items[str(arg)].kind == kind:
                 return str(arg)
     return None
 
@@ -174,7 +174,8 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
     named = _task_args(domain.tasks[task_id], domain)
     remove, add, swap, scale, counts = [], [], [], {}, {}
     for c in changes:
-        op, item = c["op"], c.get("item")
+        op = c["op"]
+        item: str = c.get("item") or ""  # a swap names none ("" is no item's name)
         if op == "remove" and item in present:
             remove.append(item)
         elif op == "swap" and (c["old"] in present or c["old"] in named) and c["new"] != c["old"]:
@@ -211,7 +212,7 @@ def _takes_the_place(item: str, task_id: str, domain: Domain) -> bool:
         for param, arg in zip(domain.actions[step.action].params, step.args):
             if param.type != "item" or arg == item or arg not in domain.items:
                 continue
-            if tuple(param.kinds) == (kind,) and domain.items[arg].kind == kind:
+            if tuple(param.kinds) == (kind,) and domain.items[str(arg)].kind == kind:
                 return True
     return False
 
@@ -229,7 +230,7 @@ def _edit_over_bounds(edit: Edit, domain: Domain, said: dict[str, str]) -> str |
             item = resolve_item_ref(key, values)
             wanted = edit.set.get(item)
             if wanted is None and item in edit.scale:
-                wanted = ceil(values[quantity[1:]] * edit.scale[item])
+                wanted = ceil(float(values[quantity[1:]]) * edit.scale[item])
             if wanted is None or item not in domain.items:
                 continue
             bound, stocked = _item_bound(item, domain)

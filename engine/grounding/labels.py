@@ -4,6 +4,7 @@ request verbs."""
 from __future__ import annotations
 
 import re
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from typing import Any
 
@@ -151,7 +152,7 @@ MODIFIERS = {"more", "double", "triple", "half"}
 CONTENT = {"item", "unknown", "itemword", "taskword", "vocab"}
 
 
-def read_slot(labels: list[Label], i: int, stop_at: set[str] = frozenset()) -> tuple[list[list[Label]], int]:
+def read_slot(labels: list[Label], i: int, stop_at: AbstractSet[str] = frozenset()) -> tuple[list[list[Label]], int]:
     """The chunks (split at and/or) of the slot starting at label ``i``, and where it ends."""
     chunks: list[list[Label]] = [[]]
     while i < len(labels):

@@ -181,7 +181,7 @@ def _edit_words(parse: _Parse) -> None:
         else:
             before = previous_label(labels, i)
             count = before.value if before and before.kind == "qty" and not before.used else None
-            if count is not None:
+            if before is not None and count is not None:
                 before.used = True
             chunks, _ = read_slot(labels, i + 1)
             _apply(parse, op, parse.things(chunks), count, i)
@@ -220,7 +220,11 @@ def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: in
 
 def _factor(parse: _Parse, how: str, at: int) -> float:
     """The factor of a scaling word: double 2, half 0.5, "five times" 5."""
-    return parse.labels[at].factor if how == "times" else FACTORS[how]
+    if how == "times":
+        factor = parse.labels[at].factor
+        assert factor is not None  # a "times" label carries its factor
+        return factor
+    return FACTORS[how]
 
 
 def _swap(parse: _Parse, i: int, op: str) -> None:
