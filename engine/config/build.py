@@ -49,13 +49,17 @@ class BuildContext:
                 break
         else:
             children = [self.build_node(child) for child in spec.children]
-            behaviour = self.registry.get(spec.type).build(spec, children, self)
+            manifest = self.registry.get(spec.type)
+            assert manifest is not None, spec.type  # the checks passed: every node type is registered
+            behaviour = manifest.build(spec, children, self)
         self.behaviours[spec.path] = behaviour
         return behaviour
 
     def build_subtree(self, node: NodeSpec) -> py_trees.behaviour.Behaviour:
         """Expand ``{type: subtree, ref: X}``: a fresh instance of X, with paths under the subtree node."""
-        return self.build_node(expand(self.tree, node))
+        instance = expand(self.tree, node)
+        assert instance is not None, node.path  # the checks passed: every subtree use names a definition
+        return self.build_node(instance)
 
 
 def build(tree: TreeSpec, registry: NodeRegistry, substitutions: dict[str, Substitution] | None = None,

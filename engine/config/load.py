@@ -82,7 +82,9 @@ def _open_tree(registry: NodeRegistry) -> OpenTree:
     def open_tree(doc: source.Document, value: str, use) -> tuple[TreeSpec | None, list[ConfigError]]:
         found, errors = _named_file(doc, pointer_join(use.pointer, "ref"), value, "tree", "tree file",
                                     shipped=True)
-        errors = errors or schema.validate_tree(found, registry)
+        if errors or found is None:
+            return None, errors
+        errors = schema.validate_tree(found, registry)
         return (None if errors else tree_spec(found)), errors
     return open_tree
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Mapping
 from functools import cache
 from typing import Any
 
@@ -176,20 +177,21 @@ def _leaf(error: ValidationError) -> ValidationError:
 def _convert(doc: Document, error: ValidationError, base: str = "") -> list[ConfigError]:
     error = _leaf(error)
     pointer = _pointer(error, base)
+    schema = error.schema if isinstance(error.schema, Mapping) else {}  # a leaf's schema is an object
     if error.validator == "additionalProperties" and isinstance(error.instance, dict):
-        allowed = list(error.schema.get("properties", {}))
+        allowed = list(schema.get("properties", {}))
         extras = [k for k in error.instance if k not in allowed
-                  and not any(re.search(p, k) for p in error.schema.get("patternProperties", {}))]
+                  and not any(re.search(p, k) for p in schema.get("patternProperties", {}))]
         return [doc.error(pointer_join(pointer, k), f"unknown property '{shorten(k)}'",
                           did_you_mean(k, allowed) or "remove it", key=True) for k in extras]
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return [doc.error(pointer, f"missing required property '{missing}'",
-                          _describe(error.schema, missing))]
+                          _describe(schema, missing))]
     shown = _shown(error.instance, pointer)
     if error.validator == "enum":
         return [doc.error(pointer, f"{shown} is not one of the allowed values",
-                          did_you_mean(brief(error.instance), map(str, error.validator_value)))]
+                          did_you_mean(brief(error.instance), map(str, _listed(error.validator_value))))]
     if error.validator == "const":
         return [doc.error(pointer, f"expected {error.validator_value!r}, got {shown}")]
     description = error.schema.get("description", "") if isinstance(error.schema, dict) else ""
@@ -211,7 +213,12 @@ def _message(error: ValidationError, shown: str) -> str:
     return shown + message[len(whole):] if message.startswith(whole) else shorten(message, 300)
 
 
-def _describe(schema: dict, prop: str) -> str:
+def _listed(value: Any) -> list[Any]:
+    """An ``enum``'s values (jsonschema types ``validator_value`` loosely)."""
+    return value if isinstance(value, list) else []
+
+
+def _describe(schema: Mapping[str, Any], prop: str) -> str:
     description = schema.get("properties", {}).get(prop, {}).get("description", "")
     return f"{prop}: {description}" if description else f"add '{prop}'"
 

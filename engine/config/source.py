@@ -98,7 +98,9 @@ _NON_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD
 
 
 def _mark(node: yaml.Node | yaml.Event) -> tuple[int, int]:
-    return node.start_mark.line + 1, node.start_mark.column + 1
+    mark = node.start_mark
+    assert mark is not None  # what the loader made carries its place
+    return mark.line + 1, mark.column + 1
 
 
 _READS_AS = {"int": "a whole number", "float": "a number", "bool": "true/false", "null": "null",
@@ -199,14 +201,16 @@ def _scan(loader: Any, name: str) -> None:
     while loader.check_event():
         event = loader.get_event()
         if isinstance(event, yaml.AliasEvent):
-            size = sizes.get(event.anchor, 0)
+            anchor = event.anchor
+            assert anchor is not None  # an alias names its anchor
+            size = sizes.get(anchor, 0)
             if size is None:
-                raise _located(name, *_mark(event), f"alias *{shorten(event.anchor)} is inside its own anchor "
+                raise _located(name, *_mark(event), f"alias *{shorten(anchor)} is inside its own anchor "
                                "(a recursive structure)", "copy the value instead")
             count += size
             if count > MAX_VALUES:
                 raise _located(name, *_mark(event), f"aliases expand this file to more than {MAX_VALUES:,} values "
-                               f"(*{shorten(event.anchor)} alone adds {size:,})", "write the values out, or use "
+                               f"(*{shorten(anchor)} alone adds {size:,})", "write the values out, or use "
                                "fewer aliases of big anchors")
         elif isinstance(event, (yaml.ScalarEvent, yaml.CollectionStartEvent)):
             count += 1

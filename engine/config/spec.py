@@ -51,6 +51,7 @@ class NodeSpec:
         pointer = self.pointer
         for part in (at,) if isinstance(at, str) else at or ():
             pointer = pointer_join(pointer, part)
+        assert self.doc is not None, "a NodeSpec made without its document has no place to report at"
         return self.doc.error(pointer, message, hint, **kw)
 
     def walk(self):

@@ -33,7 +33,7 @@ class _Resolver:
     def __init__(self, tree: TreeSpec, registry: NodeRegistry, open_tree: OpenTree):
         self.tree, self.registry, self.open_tree = tree, registry, open_tree
         self.errors: list[ConfigError] = []
-        self.graph = nx.DiGraph()
+        self.graph: nx.DiGraph[str] = nx.DiGraph()
         self.targets: dict[tuple[int, str], tuple[TreeSpec, str]] = {}  # (doc, use pointer) -> (file, name)
         self.closing: dict[tuple[str, str], tuple[NodeSpec, TreeSpec]] = {}
         self.files: dict[tuple[str, str], TreeSpec | None] = {}  # (using file, FILE) -> its spec
@@ -78,9 +78,10 @@ class _Resolver:
                 opened, errors = self.open_tree(scope.doc, file, use)
                 self.errors += errors
                 self.files[key] = opened and self.by_path.setdefault(os.path.realpath(opened.doc.path), opened)
-            if self.files[key] is None:
+            opened_spec = self.files[key]
+            if opened_spec is None:
                 return None
-            target = self.files[key]
+            target = opened_spec
         if name not in target.subtrees:
             where = f" in {target.doc.path.name}" if file else ""
             self.errors.append(use.error("ref", f"undefined subtree '{name}'{where}",
@@ -102,7 +103,7 @@ class _Resolver:
         for cycle in nx.simple_cycles(self.graph):
             across = any("#" in name for name in cycle)  # then every name is shown with its file
             shown = {name: own + name if across and "#" not in name else name for name in cycle}
-            start = cycle.index(min(cycle, key=shown.get))  # reports do not depend on graph iteration order
+            start = cycle.index(min(cycle, key=shown.__getitem__))  # reports do not depend on graph iteration order
             cycles.append([shown[n] for n in cycle[start:] + cycle[:start]] + [cycle[start - 1], cycle[start]])
         for *loop, last, first in sorted(cycles):
             use, scope = self.closing[(last, first)]
@@ -191,7 +192,8 @@ class _Resolver:
     def remapped(self, instance: NodeSpec, use: NodeSpec, scope: TreeSpec, remap: dict[str, str]) -> NodeSpec:
         """The instance with its port keys renamed; a key no port of it uses, or one a template reads
         (templates see keys by their own names), is an error at ``remap``."""
-        ported, templated = set(), {}
+        ported: set[str] = set()
+        templated: dict[str, NodeSpec] = {}
         for node in _nodes(instance, into_uses=True):
             manifest = self.registry.get(node.type)
             for port in manifest.ports if manifest else ():
@@ -218,7 +220,7 @@ class _Resolver:
         for param in manifest.prompt_params if manifest else ():
             prompt = prompts.prompts.get(node.params.get(param)) if prompts else None
             sources += [prompt.user] if prompt else []
-        found = set()
+        found: set[str] = set()
         for text in sources:
             try:
                 found |= variables(text)

@@ -42,7 +42,12 @@ def bootstrap_auc(scored: Scored, *, rounds: int = 1000, level: float = 0.95,
     if not pos or not neg:
         return None
     rng = random.Random(seed)
-    values = sorted(auc(rng.choices(pos, k=len(pos)) + rng.choices(neg, k=len(neg))) for _ in range(rounds))
+    values: list[float] = []
+    for _ in range(rounds):
+        value = auc(rng.choices(pos, k=len(pos)) + rng.choices(neg, k=len(neg)))
+        assert value is not None  # every resample has both classes
+        values.append(value)
+    values.sort()
     low = values[int((1 - level) / 2 * rounds)]
     high = values[min(rounds - 1, int((1 + level) / 2 * rounds))]
     return low, high

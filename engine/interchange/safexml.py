@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NoReturn
 from xml.parsers import expat
 
 from ..errors import ConfigError, ConfigErrors
@@ -38,7 +38,7 @@ def parse_xml(text: str | bytes, source: str = "<xml>") -> Element:
     top: list[Element] = []
     counts: list[dict[str, int]] = [{}]
 
-    def refuse(*_: Any) -> None:
+    def refuse(*_: Any) -> NoReturn:
         raise _Refused("a DOCTYPE is not accepted (no DTDs, no entities)")
 
     def start(tag: str, attrib: dict[str, str]) -> None:

@@ -200,7 +200,7 @@ class Gateway:
     require_logprobs: bool = False
     turn_seconds: float | None = None
     calls: list[Call] = field(default_factory=list)
-    _cache: dict[str, tuple[Raw, Any]] = field(default_factory=dict)
+    _cache: dict[str, tuple[Raw | None, Any]] = field(default_factory=dict)  # (None, LLMError): no answer
     _turn_calls: int = 0
     _deadline: float | None = None
 
@@ -233,6 +233,7 @@ class Gateway:
             if isinstance(value, LLMError):  # the same prompt gave no usable answer before: it will not now
                 self.calls.append(Call(node, kind, key, 0.0, cached=True, error=str(value)))
                 raise value
+            assert raw is not None  # a cached answer has its reply
             self.calls.append(self._record(node, kind, key, 0.0, raw, value, cached=True))
             return value, raw
         last_error: LLMError | None = None

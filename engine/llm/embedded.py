@@ -50,7 +50,7 @@ def load(name: str):
     started = time.perf_counter()
     llm = Llama(model_path=str(model_path(name)), n_ctx=N_CTX, n_threads=THREADS,
                 logits_all=False, verbose=False)
-    llm.bt_action_load_seconds = time.perf_counter() - started
+    llm.bt_action_load_seconds = time.perf_counter() - started  # type: ignore[attr-defined]  # ours, read by the back end
     return llm
 
 
@@ -58,7 +58,8 @@ class _Recorder:
     """A logits processor that keeps the top log-probabilities of every generated step."""
 
     def __init__(self, llm, top: int):
-        self.llm, self.top, self.steps = llm, top, []
+        self.llm, self.top = llm, top
+        self.steps: list[dict[str, float]] = []  # per generated token: its top tokens' log-probabilities
 
     def __call__(self, input_ids, scores):
         import numpy as np

@@ -131,7 +131,7 @@ _NETWORK = {"ConnectionRefusedError": "connection refused", "ConnectionResetErro
             "gaierror": "unknown host", "SSLError": "TLS error"}
 
 
-def _chain(exc: BaseException) -> list[BaseException]:
+def _chain(exc: BaseException | None) -> list[BaseException]:
     seen: list[BaseException] = []
     while exc is not None and exc not in seen and len(seen) < 12:
         seen.append(exc)

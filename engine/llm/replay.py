@@ -13,6 +13,7 @@ import time
 import warnings
 from dataclasses import asdict, fields
 from pathlib import Path
+from typing import Any
 
 from ..config.source import read_bytes
 from ..errors import ConfigErrors, EngineError, shorten
@@ -45,10 +46,13 @@ def _salvage(text: str) -> dict:
     """What parses of a cassette cut short: its header and every complete recording before the cut.
 
     Relies on the layout ``_save`` writes (keys sorted, so ``recordings`` comes last)."""
-    decoder, data = json.JSONDecoder(), {"recordings": {}}
+    decoder = json.JSONDecoder()
+    data: dict[str, Any] = {"recordings": {}}
 
-    def value_at(at: int) -> tuple[object, int]:
-        return decoder.raw_decode(text, _GAP.match(text, at).end())
+    def value_at(at: int) -> tuple[Any, int]:
+        gap = _GAP.match(text, at)
+        assert gap is not None  # the pattern matches the empty string
+        return decoder.raw_decode(text, gap.end())
 
     for key in ("has_logprobs", "model"):
         if (at := text.find(f'"{key}":')) >= 0:

@@ -22,7 +22,7 @@ def quantile(scores: Sequence[float], epsilon: float) -> float:
 def prediction_set(probs: dict, qhat: float) -> list:
     """Options whose probability is at least 1 - q-hat (never empty: the top option is always kept)."""
     keep = [option for option, p in probs.items() if p >= 1 - qhat - 1e-12]  # tolerate float rounding
-    return keep or [max(probs, key=probs.get)]
+    return keep or [max(probs, key=probs.__getitem__)]
 
 
 def nonconformity(probs: dict[str, float], true_option: str) -> float:

@@ -139,6 +139,7 @@ class Runtime:
 
     def messages(self, node: Any, prompt: str, extra: dict[str, Any] | None = None) -> list[dict[str, str]]:
         """The chat messages of ``prompt``, rendered with the node's variables."""
+        assert self.prompts is not None, "the tree has no prompt set"  # the checks require one for prompt nodes
         return self.prompts.messages(prompt, self.variables(node, extra))
 
     def render(self, node: Any, template: str, extra: dict[str, Any] | None = None) -> str:
@@ -163,7 +164,9 @@ class Runtime:
         in its own reply). Anything else is refused: the robot says so and the turn's notes record why."""
         problems = [] if plan is None or not confirmed or list(plan.steps) == self.shown else \
             ["it is not the plan the user was shown"]
-        plan = plan or Plan([s.text for s in task.steps], task.title)
+        if plan is None:
+            assert task is not None, "execute needs a plan or a task"
+            plan = Plan([s.text for s in task.steps], task.title)
         problems += check_plan(plan, self.domain).messages()
         if problems:
             self.say("I checked those steps again before starting, and I will not do them: " + problems[0] + ".")
@@ -190,7 +193,7 @@ class Runtime:
             return
         said = turn.proposal is not None and not turn.proposal_problems and turn.waiting and not turn.done \
             and len(turn.said) > turn.proposal_said_from
-        self.shown = list(turn.proposal.steps) if said else None
+        self.shown = list(turn.proposal.steps) if said and turn.proposal is not None else None
 
     def note(self, node: Any, **details: Any) -> None:
         """Add the node's details to the turn's trace."""

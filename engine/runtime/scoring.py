@@ -47,7 +47,9 @@ class Scorers:
         if mode not in MODES:
             raise ValueError(f"scorers must be one of {MODES}, not {mode!r}")
         self.domain, self.calibration, self.mode = domain, calibration, mode
-        self.heads = self.prior = None
+        # HeadSets (semantic.store, imported only when a head is used)
+        self.heads: Any = None
+        self.prior: Any = None
         self.warnings: list[str] = []
         self._cache: dict[tuple, Any] = {}
         self._bank_cache: tuple[Any, list] | None = None
