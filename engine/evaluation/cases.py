@@ -55,6 +55,7 @@ class Case:
 
 def cases_path(domain: Domain) -> Path:
     """The domain's cases file (next to its domain file)."""
+    assert domain.path is not None, "a domain built in memory has no cases file"
     return domain.path.parent / CASES_FILE
 
 
@@ -113,3 +114,18 @@ def _case(raw: dict[str, Any]) -> Case:
         turns.append(CaseTurn(turn["user"], expect, dict(turn.get("labels", {}))))
     return Case(raw["id"], tuple(turns), raw.get("description", ""), raw.get("source", ""),
                 tuple(raw.get("tags", ())))
+
+
+def script_case(name: str, turns: list[Any]) -> Case:
+    """A ``bt-action run`` script as a case: each turn a user message, or ``{user, expect, labels}`` as a turn
+    of ``cases.yaml`` (what the oracle answers from). Raises ``ValueError`` naming a malformed turn."""
+    raws = []
+    for i, turn in enumerate(turns, 1):
+        if isinstance(turn, str):
+            turn = {"user": turn}
+        if not (isinstance(turn, dict) and isinstance(turn.get("user"), str)
+                and isinstance(turn.get("expect") or {}, dict) and isinstance(turn.get("labels") or {}, dict)):
+            raise ValueError(f"turn {i}: expected a user message or `user:` with optional `expect:` and `labels:` "
+                             f"(as a turn of cases.yaml)")
+        raws.append(turn)
+    return _case({"id": name, "turns": raws})

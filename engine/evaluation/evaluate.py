@@ -206,15 +206,20 @@ def classify(turn: CaseTurn, reply: Reply, domain: Domain) -> list[str]:
 # -- running -------------------------------------------------------------------------------------------
 
 
+def play_turn(session: Session, backend: Backend, case: Case, turn: CaseTurn) -> Reply:
+    """Send one labelled turn: a back end that answers from labels (the oracle) is told the turn first."""
+    if hasattr(backend, "begin_turn"):
+        backend.begin_turn(case, turn)
+    return session.send(turn.user)
+
+
 def run_case(tree: TreeSpec, domain: Domain, backend: Backend, case: Case, **session_options: Any) -> CaseResult:
     """Play one case in a fresh session and judge every turn."""
     session = Session(tree, domain, backend, executor=NullExecutor(), **session_options)
     results = []
     with session:
         for turn in case.turns:
-            if hasattr(backend, "begin_turn"):
-                backend.begin_turn(case, turn)
-            reply = session.send(turn.user)
+            reply = play_turn(session, backend, case, turn)
             failures, errors = judge(turn, reply, domain)
             results.append(TurnResult(turn.user, turn.expect.category, reply.category, not failures, failures,
                                       errors, reply.llm_calls, reply.tokens, round(reply.seconds, 3), reply.text,

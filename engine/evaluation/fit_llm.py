@@ -48,7 +48,10 @@ class Example:
 
 def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Example], Path]:
     """The domain's ``calibration.yaml`` (or ``path``), schema-checked, task ids checked against the domain."""
-    path = Path(path) if path else domain.path.parent / DATA_FILE
+    if not path:
+        assert domain.path is not None, "a domain built in memory has no calibration file"
+        path = domain.path.parent / DATA_FILE
+    path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no calibration data; write labelled examples there "
                                 f"(schema: schemas/calibration.schema.json)")
@@ -85,7 +88,7 @@ def targets(session: Session) -> list[Target]:
         node_type = getattr(getattr(behaviour, "spec", None), "type", None)
         kind = "yes_no" if node_type in YES_NO_TYPES else "knowno" if node_type == "knowno" else None
         prompt = behaviour.params.get("prompt") if kind else None
-        if prompt and prompt not in found and behaviour.params.get("threshold") is None:
+        if prompt and kind and prompt not in found and behaviour.params.get("threshold") is None:
             found[prompt] = Target(prompt, kind, path, tuple(categories(behaviour.params.get("yes_means"))),
                                    tuple(categories(behaviour.params.get("no_means"))))
     return list(found.values())
@@ -231,9 +234,9 @@ def calibrate(tree: Any, domain: Domain, backend: Backend, *, epsilon: float = 0
             calibration.nodes[target.prompt] = report.fit
             result.nodes.append(report)
         else:
-            report = _fit_knowno(target, fit, test, epsilon, fingerprint)
-            calibration.knowno[target.prompt] = report.fit
-            result.knowno.append(report)
+            knowno = _fit_knowno(target, fit, test, epsilon, fingerprint)
+            calibration.knowno[target.prompt] = knowno.fit
+            result.knowno.append(knowno)
     return result
 
 
@@ -242,7 +245,7 @@ def _jobs(found: list[Target], examples: list[Example], scorer: Scorer):
     jobs = []
     for target in sorted(found, key=lambda t: t.kind == "knowno"):
         if target.kind == "yes_no":
-            labelled = [(e, target.label(e)) for e in examples if scorer.usable(target, e)]
+            labelled: list[tuple[Example, Any]] = [(e, target.label(e)) for e in examples if scorer.usable(target, e)]
             labelled = [(e, y) for e, y in labelled if y is not None]
         else:
             labelled = [(e, true_option(e)) for e in examples if true_option(e) is not None]

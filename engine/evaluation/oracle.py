@@ -42,8 +42,10 @@ class OracleLLM(Backend):
         self.domain, self.noise = domain, noise
         self.rng = random.Random(seed)
         built = build(tree, default_registry())
-        self.nodes = {path: b for path, b in built.behaviours.items() if hasattr(b, "spec")}
-        self.case = self.turn = None
+        # the nodes that carry their spec (and, the leaves, their params)
+        self.nodes: dict[str, Any] = {path: b for path, b in built.behaviours.items() if hasattr(b, "spec")}
+        self.case: Any = None  # the case and turn being played: begin_turn sets them before any answer
+        self.turn: Any = None
         self.unlabelled: list[tuple[str, str, str]] = []  # (case, node, user text)
 
     def begin_turn(self, case, turn) -> None:
@@ -54,7 +56,7 @@ class OracleLLM(Backend):
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
         """The answer the labels give for ``node`` (yes/no, a letter, JSON or text, by its type)."""
-        behaviour = self.nodes.get(node)
+        behaviour: Any = self.nodes.get(node)
         node_type = behaviour.spec.type if behaviour else ""
         if node_type in ("llm_check", "confirm"):
             return Raw(self._yes_no(node, behaviour.params))
@@ -151,7 +153,7 @@ class OracleLLM(Backend):
                 wanted += [k for k in action.produces if k in self.domain.items][:1]
         add = tuple(dict.fromkeys(n for n in wanted if n not in in_base))
         kind = {n: self.domain.items[n].kind for n in (*remove, *add)}
-        swap = []  # an item left out and one of the same kind added: one swapped for the other
+        swap: list[tuple[str, str]] = []  # an item left out and one of the same kind added: one swapped for the other
         for old in remove:
             new = next((n for n in add if kind[n] == kind[old] and n not in {b for _, b in swap}), None)
             if new:

@@ -190,6 +190,6 @@ class Execute(EngineBehaviour):
             return Status.FAILURE
         if not self.runtime.execute(self, plan, task, self.params.get("category")):
             return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
-        what = task.title if task else (plan.title or "the new plan")
+        what = task.title if task else ((plan.title if plan else None) or "the new plan")
         self.runtime.say(f"Great, I will start on {what} now.")
         return Status.SUCCESS

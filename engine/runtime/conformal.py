@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 UNCALIBRATED_QHAT = 0.8  # used only until `bt-action calibrate` has fitted q-hat; the trace says so
 
@@ -25,12 +25,13 @@ def prediction_set(probs: dict, qhat: float) -> list:
     return keep or [max(probs, key=probs.__getitem__)]
 
 
-def nonconformity(probs: dict[str, float], true_option: str) -> float:
+# An option is a task id, or None for "none of them".
+def nonconformity(probs: Mapping[str | None, float], true_option: str | None) -> float:
     """1 - the probability the model gave the true option."""
     return 1.0 - probs.get(true_option, 0.0)
 
 
-def average(runs: list[dict[str, float]]) -> dict[str, float]:
+def average(runs: Sequence[Mapping[str | None, float]]) -> dict[str | None, float]:
     """Per-option mean of several probability maps (e.g. one per option order)."""
     options = runs[0].keys()
     return {option: sum(run[option] for run in runs) / len(runs) for option in options}
