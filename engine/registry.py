@@ -114,6 +114,10 @@ class NodeRegistry:
         """The manifest of ``type_name``, or None."""
         return self._manifests.get(type_name)
 
+    def manifest(self, type_name: str) -> NodeManifest:
+        """The manifest of ``type_name``, known to be registered (``KeyError`` if it is not)."""
+        return self._manifests[type_name]
+
     def __contains__(self, type_name: str) -> bool:
         return type_name in self._manifests
 

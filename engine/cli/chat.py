@@ -23,10 +23,10 @@ def backend_for(args: argparse.Namespace):
     return RecordingLLM(backend, args.record) if args.record else backend
 
 
-def _session(args: argparse.Namespace, transcript: str | None):
+def _session(args: argparse.Namespace, transcript: str | None, backend=None):
     from ..runtime.session import Session
 
-    return Session(args.tree, args.domain, backend_for(args), transcript=transcript, budget=args.budget,
+    return Session(args.tree, args.domain, backend or backend_for(args), transcript=transcript, budget=args.budget,
                    turn_timeout=args.turn_timeout, scorers=args.scorers)
 
 
@@ -74,7 +74,7 @@ def _lines(prompt: str):
     if sys.stdin.isatty():
         from prompt_toolkit import PromptSession
 
-        session = PromptSession()
+        session: PromptSession[str] = PromptSession()
         while True:
             try:
                 yield session.prompt(prompt)
@@ -114,22 +114,52 @@ def cmd_run(args: argparse.Namespace) -> int:
     """``bt-action run``: play a script's user turns through a session and print the dialogue."""
     from ..config.source import read
 
+    from ..evaluation.cases import script_case
+    from ..evaluation.evaluate import play_turn
+
     script = read(args.script).data or {}
     turns = script.get("turns") if isinstance(script, dict) else script
-    if not isinstance(turns, list) or not all(isinstance(t, str) for t in turns):
+    if not isinstance(turns, list):
         raise EngineError(f"{args.script}: expected `turns:` as a list of user messages")
+    try:
+        case = script_case(Path(args.script).stem, turns)
+    except ValueError as exc:
+        raise EngineError(f"{args.script}: {exc}") from None
     args.tree = script.get("tree", args.tree) if isinstance(script, dict) else args.tree
     args.domain = script.get("domain", args.domain) if isinstance(script, dict) else args.domain
-    session = _session(args, _default_transcript(args))
+    backend = _oracle(args, case) if args.model == "oracle" else backend_for(args)
+    session = _session(args, _default_transcript(args), backend)
     name = session.domain.persona.name
     replies = []
     with session:
         print(f"{name}: {session.greeting}")
-        for text in turns:
-            print(f"you: {text}")
-            reply = session.send(text)
+        for turn in case.turns:
+            print(f"you: {turn.user}")
+            reply = play_turn(session, backend, case, turn)
             _show(reply, name, args.trace)
-            replies.append({"user": text, **reply.as_dict()})
+            replies.append({"user": turn.user, **reply.as_dict()})
+    for _, node, text in getattr(backend, "unlabelled", []):
+        print(f"oracle: node {node} has no label for {text!r} (answered no)", file=sys.stderr)
     if args.output:
         Path(args.output).write_text(json.dumps(replies, indent=2, default=str) + "\n", encoding="utf-8")
     return 0
+
+
+def _oracle(args: argparse.Namespace, case):
+    """``run --model oracle``: the evaluation's oracle, which answers each node from the turn's ``expect:``."""
+    from ..config.load import load_tree
+    from ..domain import load_domain
+    from ..evaluation.oracle import OracleLLM
+    from ..runtime.session import resolve_tree
+
+    unlabelled = [i for i, t in enumerate(case.turns, 1) if not t.expect.category and not t.labels]
+    if unlabelled:
+        raise EngineError(f"{args.script}: --model oracle answers every node from the turn's expected category, "
+                          f"and turn{'s' if len(unlabelled) > 1 else ''} {', '.join(map(str, unlabelled))} "
+                          f"give{'' if len(unlabelled) > 1 else 's'} none: write each turn as `- user: ...` with "
+                          f"`expect: {{category: clear|ambiguous|modification|infeasible|fallback}}` (and, as in "
+                          f"cases.yaml, `task:`/`executes:`/`offers:`/`plan:` where the oracle must name a task "
+                          f"or write a plan, and `labels: {{user_agrees: true}}` on an answer to a proposal)")
+    args.tree = load_tree(resolve_tree(args.tree))
+    args.domain = load_domain(args.domain)
+    return OracleLLM(args.tree, args.domain)

@@ -146,7 +146,7 @@ class _Writer:
             for param, schema in manifest.params.items():
                 port = ports.get(param)
                 element = ET.SubElement(entry, _PORT_TAG[port.direction] if port else "input_port", {"name": param})
-                cpp = None if port else "std::string" if text_only(schema) else _CPP_TYPE.get(schema.get("type"))
+                cpp = None if port else "std::string" if text_only(schema) else _CPP_TYPE.get(str(schema.get("type")))
                 if cpp:
                     element.set("type", cpp)
                 if port and port.default:
@@ -315,13 +315,13 @@ class _Reader:
             type_name, params = self._native(element, node_id, attrib)
         elif node_id in self.types:
             type_name = self.types[node_id]
-            params = self._custom(element, self.registry.get(type_name), attrib)
+            params = self._custom(element, self.registry.manifest(type_name), attrib)
         else:
             self.error(element, f"unknown node '{shorten(node_id)}'",
                        did_you_mean(node_id, self.known_ids))
             return {}
         node = {"type": type_name, **node, **params}
-        low, high = self.registry.get(type_name).children_range
+        low, high = self.registry.manifest(type_name).children_range
         if not low <= len(element.children) <= (len(element.children) if high is None else high):
             wanted = f"at least {low}" if high is None else str(low) if low == high else f"{low} to {high}"
             self.error(element, f"<{element.tag}> ({type_name}) takes {wanted} children, not {len(element.children)}")
@@ -357,7 +357,7 @@ class _Reader:
             self.error(element, f"<{element.tag}> with {shown} has no bt-action equivalent", "supported: " + "; ".join(
                 " ".join(f'{k}="{v}"' for k, v in n.fixed) for n in natives))
             return natives[0].type, {}
-        manifest = self.registry.get(native.type)
+        manifest = self.registry.manifest(native.type)
         params = {k: v for k, v in native.when if manifest.params[k].get("default") != v}
         renamed = {port: param for param, port in native.rename}
         fixed = {k for k, _ in native.fixed}

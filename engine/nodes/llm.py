@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from py_trees.common import Status
 
 from ..domain.plan import edit_schema, plan_schema
@@ -14,7 +16,7 @@ CATEGORIES = ["clear", "ambiguous", "modification", "infeasible", "fallback"]
 
 
 CATEGORY_LIST = {"anyOf": [{"enum": CATEGORIES}, {"type": "array", "items": {"enum": CATEGORIES}, "minItems": 1}]}
-CHECK_PARAMS = {
+CHECK_PARAMS: dict[str, dict[str, Any]] = {
     "prompt": PROMPT,
     "yes_means": {**CATEGORY_LIST,
                   "description": "The request categories for which the right answer is yes; labels calibration "

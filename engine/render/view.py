@@ -69,7 +69,7 @@ def category_of(view: View) -> str:
     if kind == "composite":
         return view.spec.type if view.spec.type in ("selector", "sequence", "parallel") else "composite"
     if kind in ("condition", "action"):
-        return f"llm {kind}" if manifest.llm else kind
+        return f"llm {kind}" if manifest is not None and manifest.llm else kind
     return kind  # decorator, subtree, unknown
 
 

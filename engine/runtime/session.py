@@ -163,7 +163,8 @@ class Session:
         self.gateway = Gateway(llm, budget=budget, turn_seconds=turn_timeout)
         self.executor = executor or LogExecutor()
         self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
-        self.scorers = Scorers(self.domain, self.calibration, scorers or getattr(llm, "scorers", "auto"), heads)
+        mode: str = scorers or getattr(llm, "scorers", "auto")
+        self.scorers = Scorers(self.domain, self.calibration, mode, heads)
         self.max_ticks = max_ticks
         self.history: list[Message] = []
         self.transcript = Transcript(Path(transcript) if transcript else None)
@@ -177,9 +178,10 @@ class Session:
         for key in self._key_names:
             self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self._paths = {b.id: path for path, b in self.built.behaviours.items()}
-        self._plan_keys = sorted({b.params["plan"] for b in self.built.behaviours.values()
+        # an ``execute`` node is an EngineBehaviour, which has params
+        self._plan_keys = sorted({b.params["plan"] for b in self.built.behaviours.values()  # type: ignore[attr-defined]
                                   if getattr(getattr(b, "manifest", None), "type", None) == "execute"
-                                  and "plan" in b.params})
+                                  and "plan" in b.params})  # type: ignore[attr-defined]
         for key in set(self._plan_keys) - set(self._key_names):
             self._keys.register_key(key, access=py_trees.common.Access.WRITE)
         self.transcript.write("session", tree=self.tree_spec.name, domain=self.domain.name, model=llm.model,
