@@ -29,6 +29,7 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     result = calibrate(resolve_tree(args.tree), domain, backend, epsilon=args.epsilon, holdout=args.holdout,
                        seed=args.seed, max_false_yes=args.max_false_yes, data=args.data, progress=progress)
     print(result.text())
+    assert domain.path is not None  # loaded from its file
     out = Path(args.output) if args.output else calibration_path(domain.path, result.calibration.model)
     result.calibration.save(out)
     print(f"wrote {out}")
@@ -54,6 +55,7 @@ def _fit_heads(args: argparse.Namespace) -> int:
     else:
         domain = load_domain(args.domain)
         report = fit_heads(tree, [domain], epsilon=args.epsilon, seed=args.seed)
+        assert domain.path is not None  # loaded from its file
         out = Path(args.output) if args.output and args.heads_only else heads_path(domain.path)
         command = f"bt-action calibrate --domain {domain.name} --heads-only --tree {args.tree}"
     print(report.text())
