@@ -159,8 +159,10 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="play a scripted dialogue and print (or save) the replies",
                        description="Play the user turns of a YAML script (`turns: [...]`, optionally `tree:` and "
-                                   "`domain:`) and print the robot's replies.")
-    p.add_argument("--script", required=True, help="YAML file with `turns:`")
+                                   "`domain:`) and print the robot's replies. A turn is a user message, or "
+                                   "`{user, expect, labels}` as a turn of cases.yaml; --model oracle answers every "
+                                   "node from those labels, so it needs each turn's `expect: {category: ...}`.")
+    p.add_argument("--script", required=True, help="YAML file with `turns:` (messages, or `user:` + `expect:`)")
     p.add_argument("-o", "--output", help="write the replies (with traces) as JSON")
     _conversation_args(p)
     p.set_defaults(func=cmd_run)
