@@ -2,9 +2,17 @@
 oracle`` and the evaluation report's per-turn plan, trace and notes."""
 
 import json
+import re
 from pathlib import Path
 
 from engine.cli import main
+from engine.config.load import check_file
+from engine.domain import load_domain
+from engine.domain.edit import ALL, Edit
+from engine.domain.plan import Plan, check_plan, parse_plan
+from engine.domain.planner import apply_edit
+from engine.llm.scripted import ScriptedLLM
+from engine.runtime.session import Session
 
 ORACLE_SCRIPT = """domain: kitchen
 tree: bt_action_plus
@@ -71,3 +79,87 @@ def test_run_with_the_oracle_says_what_an_unlabelled_script_lacks(tmp_path, caps
     assert main(["run", "--script", str(script), "--model", "oracle", "--no-transcript"]) == 2
     err = capsys.readouterr().err
     assert "turn 1" in err and "expect: {category:" in err
+
+
+# -- choice parameters and count-only limits (the garage domain of docs/authoring-domains.md) ---------
+
+GARAGE = re.search(r"<!-- example: garage -->\n```yaml\n(.*?)```",
+                   Path("docs/authoring-domains.md").read_text(encoding="utf-8"), re.DOTALL).group(1)
+
+
+def garage(tmp_path, text=GARAGE):
+    path = tmp_path / "garage" / "domain.yaml"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_domain_with_choice_and_measure_parameters_loads(tmp_path):
+    domain = load_domain(garage(tmp_path))
+    park, rinse, wash = domain.actions["park"], domain.actions["rinse"], domain.actions["wash"]
+    assert park.params[0].type == "choice" and park.params[0].values == ("front", "rear")
+    assert [p.unit for p in rinse.params] == ["bar", "seconds"] and not rinse.params[0].is_count
+    assert wash.params[0].is_count and rinse.params[1].max > domain.limits.max_quantity
+    catalogue = domain.catalogue()
+    assert "park(side: choice of front|rear)" in catalogue
+    assert "rinse(pressure: number 20..150 bar, duration: number 10..300 seconds)" in catalogue
+
+
+def test_an_unknown_choice_value_in_a_task_step_is_located(tmp_path):
+    path = garage(tmp_path, GARAGE.replace("      - park(rear)", "      - park(sideways)"))
+    errors = [str(e) for e in check_file(path)]
+    line = GARAGE.splitlines().index("      - park(rear)") + 1
+    assert any(e.startswith(f"{path}:{line}:9: error: /tasks/full_service/steps/2:")
+               and "side must be front or rear, got 'sideways'" in e for e in errors), errors
+
+
+def test_check_plan_refuses_a_bad_choice_value_and_passes_the_good_one(tmp_path):
+    domain = load_domain(garage(tmp_path))
+    bad = check_plan(parse_plan({"sequence": [{"step": "1", "action": "park(sideways)"},
+                                              {"step": "2", "action": "hand_over()"}]}), domain)
+    assert not bad.valid and any("side must be front or rear" in m for m in bad.messages())
+    assert check_plan(Plan(["park(rear)", "hand_over()"]), domain).valid
+
+
+class Recorder:
+    def __init__(self):
+        self.runs = []
+
+    def execute(self, plan, task, domain):
+        self.runs.append(list(plan.steps))
+
+
+def test_a_bad_choice_value_never_reaches_the_executor(tmp_path):
+    path = garage(tmp_path)
+    for value, runs in (("sideways", False), ("rear", True)):
+        plan = json.dumps({"sequence": [{"step": "1", "action": f"park({value})"},
+                                        {"step": "2", "action": "hand_over()"}]})
+        executor = Recorder()
+        session = Session("baseline", path, ScriptedLLM({"*": f"Sure! Here is the new sequence: {plan}"}),
+                          executor=executor)
+        reply = session.send("park it the other way round")
+        assert executor.runs == ([[f"park({value})", "hand_over()"]] if runs else []), value
+        assert reply.done is runs
+
+
+def test_a_measure_may_exceed_max_quantity_but_a_count_may_not(tmp_path):
+    domain = load_domain(garage(tmp_path))
+    assert check_plan(Plan(["rinse(150, 300)", "hand_over()"]), domain).valid, "300 seconds is no count"
+    assert not check_plan(Plan(["wash(5)", "hand_over()"]), domain).valid, "5 passes is over the count limit"
+    counted = garage(tmp_path, GARAGE.replace("{name: duration, type: number, unit: seconds,",
+                                              "{name: duration, type: number,"))
+    assert any("max 300 exceeds limits.max_quantity (4)" in str(e) for e in check_file(counted))
+
+
+def test_a_measure_cannot_be_an_effects_quantity(tmp_path):
+    path = garage(tmp_path, GARAGE.replace("    consumes: {soap: $passes}",
+                                           "    consumes: {soap: $passes}\n  soak:\n    description: Soaks.\n"
+                                           "    params:\n      - {name: secs, type: number, unit: seconds, min: 1, "
+                                           "max: 60}\n    consumes: {soap: $secs}"))
+    assert any("'$secs' is a measure (in seconds), not a count" in str(e) for e in check_file(path))
+
+
+def test_the_planner_scales_counts_and_passes_choices_and_measures_through(tmp_path):
+    domain = load_domain(garage(tmp_path))
+    plan = apply_edit(Edit("full_service", scale={ALL: 2.0}), domain)
+    assert plan.steps == ["wash(4)", "rinse(120, 90)", "park(rear)", "hand_over()"]

@@ -111,7 +111,7 @@ def _sound_stock(raw: Any) -> bool:
 
 def _sound_effects(action: Action) -> bool:
     """Every effect quantity is a whole number of at least 1 or names a number parameter."""
-    numbers = {p.name for p in action.params if p.type == "number"}
+    numbers = {p.name for p in action.params if p.is_count}
     return all((isinstance(q, int) and not isinstance(q, bool) and q >= 1)
                or (isinstance(q, str) and q.startswith("$") and q[1:] in numbers)
                for effects in (action.consumes, action.produces) for q in effects.values())
@@ -193,6 +193,15 @@ def _check_action(doc: Document, base: str, raw: Any, items: dict[str, Item], ki
 def _check_param(doc: Document, where: str, raw: dict, param: Param, items: dict[str, Item],
                  kinds: dict, limits: Limits) -> list[ConfigError]:
     errors = []
+    if param.type == "choice":
+        for key in ("min", "max", "unit", "kinds", "one_of"):
+            if key in raw:
+                errors.append(doc.error(f"{where}/{key}", f"'{key}' does not apply to a choice parameter",
+                                        "remove it; a choice lists its `values:`", key=True))
+        return errors
+    if "values" in raw:
+        errors.append(doc.error(f"{where}/values", "'values' applies only to choice parameters",
+                                "give the parameter `type: choice`, or remove it", key=True))
     if param.type == "number":
         for key in ("kinds", "one_of"):
             if key in raw:
@@ -201,12 +210,12 @@ def _check_param(doc: Document, where: str, raw: dict, param: Param, items: dict
         if param.min is not None and param.max is not None and param.min > param.max:
             errors.append(doc.error(f"{where}/min", f"min {param.min} is greater than max {param.max}",
                                     "swap them"))
-        if param.max is not None and param.max > limits.max_quantity:
+        if param.max is not None and param.max > limits.max_quantity and param.is_count:
             errors.append(doc.error(f"{where}/max",
                                     f"max {param.max} exceeds limits.max_quantity ({limits.max_quantity})",
                                     "lower max or raise limits.max_quantity"))
         return errors
-    for key in ("min", "max"):
+    for key in ("min", "max", "unit"):
         if key in raw:
             errors.append(doc.error(f"{where}/{key}", f"'{key}' applies only to number parameters",
                                     "remove it", key=True))
@@ -235,9 +244,10 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
             errors.append(doc.error(where, f"unknown parameter '${ref}'", hint, key=True))
             bad = True
         elif params[ref].type != "item":
-            errors.append(doc.error(where, f"'${ref}' is a number parameter; an effect's key must name "
-                                           "an item", "use the parameter as the quantity instead",
-                                    key=True))
+            errors.append(doc.error(where, f"'${ref}' is a {params[ref].type} parameter; an effect's key must "
+                                           "name an item",
+                                    "use the parameter as the quantity instead" if params[ref].type == "number"
+                                    else "name the item, or use an item parameter", key=True))
             bad = True
     if not refs:
         if key not in items:
@@ -262,8 +272,13 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
             hint = did_you_mean(quantity, [f"${p}" for p, v in params.items() if v.type == "number"])
             errors.append(doc.error(where, f"unknown parameter {quantity!r}", hint))
         elif params[ref].type != "number":
-            errors.append(doc.error(where, f"{quantity!r} is an item parameter; a quantity must be a "
-                                           "number or a number parameter"))
+            errors.append(doc.error(where, f"{quantity!r} is {'an' if params[ref].type == 'item' else 'a'} "
+                                           f"{params[ref].type} parameter; a quantity must be a number or a "
+                                           "number parameter"))
+        elif not params[ref].is_count:
+            errors.append(doc.error(where, f"{quantity!r} is a measure (in {params[ref].unit}), not a count; "
+                                           "a quantity of items must be a count",
+                                    "use a number parameter without `unit:`"))
     return errors
 
 

@@ -49,19 +49,31 @@ class Item:
 
 @dataclass(frozen=True)
 class Param:
-    """A typed action parameter: a number in a range, or an item (of some kinds, or one of some names)."""
+    """A typed action parameter: a number in a range (a count, or a measure with a ``unit``), an item (of some
+    kinds, or one of some names), or a choice among named ``values``."""
     name: str
-    type: str  # "number" or "item"
+    type: str  # "number", "item" or "choice"
     min: int | None = None
     max: int | None = None
     kinds: tuple[str, ...] = ()
     one_of: tuple[str, ...] = ()
     description: str = ""
+    unit: str | None = None  # a number parameter with a unit is a measure (seconds, bar), not a count
+    values: tuple[str, ...] = ()  # a choice parameter's named values (front, rear)
+
+    @property
+    def is_count(self) -> bool:
+        """A number parameter that counts things (no ``unit``): ``limits.max_quantity`` bounds it, effects may
+        use it as a quantity, and the planner scales and splits it."""
+        return self.type == "number" and self.unit is None
 
     def describe(self) -> str:
-        """The type as shown in signatures: ``number 1..6``, ``item``, ``item of kind a|b``, ``one of x|y``."""
+        """The type as shown in signatures: ``number 1..6``, ``number 5..300 seconds``, ``item``,
+        ``item of kind a|b``, ``one of x|y``."""
         if self.type == "number":
-            return f"number {self.min}..{self.max}"
+            return f"number {self.min}..{self.max}" + (f" {self.unit}" if self.unit else "")
+        if self.type == "choice":
+            return "choice of " + "|".join(self.values)
         if self.one_of:
             return "one of " + "|".join(self.one_of)
         if self.kinds:
@@ -261,6 +273,11 @@ def _check_arg(action: str, param: Param, arg: Arg, items: Mapping[str, Item]) -
         if (param.min is not None and arg < param.min) or (param.max is not None and arg > param.max):
             return CallProblem(f"{where} must be between {param.min} and {param.max}, got {arg}")
         return None
+    if param.type == "choice":
+        if isinstance(arg, str) and arg in param.values:
+            return None
+        return CallProblem(f"{where} must be {or_list(param.values)}, got {arg!r}",
+                           close_hint(str(arg), param.values))
     if not isinstance(arg, str):
         return CallProblem(f"{where} must be an item, got {arg}")
     if arg not in items:
@@ -337,11 +354,13 @@ def build_param(raw: Any) -> Param | None:
     """The parameter from its raw data, or None when it has no name or no known type."""
     if not isinstance(raw, dict) or not isinstance(raw.get("name"), str):
         return None
-    if raw.get("type") not in ("number", "item"):
+    if raw.get("type") not in ("number", "item", "choice"):
         return None
     return Param(raw["name"], raw["type"], _int_or_none(raw.get("min")), _int_or_none(raw.get("max")),
                  strings(raw.get("kinds")), strings(raw.get("one_of")),
-                 str(raw.get("description", "")))
+                 str(raw.get("description", "")),
+                 raw["unit"] if raw["type"] == "number" and isinstance(raw.get("unit"), str) else None,
+                 strings(raw.get("values")) if raw["type"] == "choice" else ())
 
 
 def build_action(name: str, raw: Any) -> Action | None:

@@ -135,10 +135,14 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
 
 
 def plan_schema(domain: Domain, max_steps: int | None = None) -> dict[str, Any]:
-    """JSON Schema for a generated plan; its pattern admits only the domain's action and item names (and
-    small whole numbers), so a grammar-constrained model cannot invent an action or an item."""
+    """JSON Schema for a generated plan; its pattern admits only the domain's action and item names, the
+    values of its choice parameters, and whole numbers as long as the largest ``max``, so a
+    grammar-constrained model cannot invent an action or an item."""
     names = "|".join(re.escape(a) for a in sorted(domain.actions))
-    arg = "(" + "|".join([*(re.escape(i) for i in sorted(domain.items)), "[0-9]{1,3}"]) + ")"
+    choices = sorted({v for a in domain.actions.values() for p in a.params for v in p.values} - set(domain.items))
+    digits = max([3, *(len(str(p.max)) for a in domain.actions.values() for p in a.params if p.max is not None)])
+    arg = "(" + "|".join([*(re.escape(i) for i in sorted(domain.items)), *map(re.escape, choices),
+                          f"[0-9]{{1,{digits}}}"]) + ")"
     return {
         "type": "object",
         "required": ["sequence"],

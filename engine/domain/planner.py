@@ -19,12 +19,12 @@ raises ``PlanError`` saying why.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from ..errors import EngineError, did_you_mean
 from .calls import Arg
 from .edit import ALL, Edit
-from .model import Action, Domain, Param, Task, allowed_items, resolve_item_ref
+from .model import Action, Domain, Item, Param, Task, allowed_items, resolve_item_ref
 from .plan import Plan, check_plan
 from .simulation import makers, over_limits, run, users
 
@@ -203,7 +203,7 @@ class Planner:
     def _substitute(self, name: str, args: tuple[Arg, ...], mapping: dict[str, str]) -> tuple[Arg, ...]:
         """``args`` with each item named in ``mapping`` replaced where the parameter takes the new one."""
         params = self.domain.actions[name].params
-        return tuple(mapping[a] if isinstance(a, str) and a in mapping
+        return tuple(mapping[a] if p.type == "item" and isinstance(a, str) and a in mapping
                      and mapping[a] in allowed_items(p, self.domain.items) else a for p, a in zip(params, args))
 
     def swap(self, steps: list[PlanStep], old: str, new: str) -> list[PlanStep]:
@@ -282,8 +282,7 @@ class Planner:
         used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
         if used is not None and len(used) == len(action.params):
             return used
-        return [_low(p) if p.type == "number" else next(iter(allowed_items(p, self.domain.items)), p.name)
-                for p in action.params]
+        return [next(iter(_arg_choices(p, self.domain.items)), p.name) for p in action.params]
 
     def set(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
         """The steps delivering exactly ``count`` of ``item``, shared among the steps that place it."""
@@ -319,7 +318,7 @@ class Planner:
         out: list[PlanStep] = []
         for name, args in steps:
             params = self.domain.actions[name].params
-            numbers = [i for i, p in enumerate(params) if p.type == "number"]
+            numbers = [i for i, p in enumerate(params) if p.is_count]  # a measure (unit:) is never scaled
             if numbers:
                 scaled = tuple(max(_low(params[i]), round_count(float(a) * factor)) if i in numbers else a
                                for i, a in enumerate(args))
@@ -409,8 +408,7 @@ class Planner:
         for action, values in makers(item, self.domain.actions, self.domain.items):
             args: list[Arg] = []
             for param in action.params:
-                choices: list[Arg] = (list(allowed_items(param, self.domain.items)) if param.type == "item"
-                                      else [_low(param)])
+                choices = _arg_choices(param, self.domain.items)
                 if param.name in values:
                     args.append(values[param.name])
                 elif len(choices) == 1:
@@ -420,6 +418,16 @@ class Planner:
             else:
                 return action.name, tuple(args)
         return None
+
+
+def _arg_choices(param: Param, items: Mapping[str, Item]) -> list[Arg]:
+    """The arguments a new step may pass for ``param``: the items it allows, a choice's values (passed
+    through as they are), or a number's ``min``."""
+    if param.type == "item":
+        return list(allowed_items(param, items))
+    if param.type == "choice":
+        return list(param.values)
+    return [_low(param)]
 
 
 def _low(param: Param) -> int:
@@ -451,6 +459,6 @@ def _placing(action: Action) -> tuple[int, int] | None:
         if (key.startswith("$") and not key.startswith("${") and isinstance(quantity, str)
                 and key[1:] in names and quantity[1:] in names):
             item, count = names.index(key[1:]), names.index(quantity[1:])
-            if action.params[item].type == "item" and action.params[count].type == "number":
+            if action.params[item].type == "item" and action.params[count].is_count:
                 return item, count
     return None

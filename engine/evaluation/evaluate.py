@@ -124,7 +124,8 @@ def _names(plan: dict | None) -> set[str]:
 
 def _hallucinated(plan: dict | None, domain: Domain) -> bool:
     """A plan naming an action or item the domain does not have."""
-    return bool(_names(plan) - set(domain.actions) - set(domain.items)) or any(
+    choices = {v for a in domain.actions.values() for p in a.params for v in p.values}
+    return bool(_names(plan) - set(domain.actions) - set(domain.items) - choices) or any(
         _unparseable(s) for s in (parse_plan(plan).steps if plan else []))
 
 
