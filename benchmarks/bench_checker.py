@@ -1,7 +1,7 @@
 """Catch rate of the plan checker per mutation kind, on random mutations of the kitchen's known tasks.
 
 A mutation is *breaking* when it certainly makes the plan wrong, decided by construction
-(tests/plan_mutations.py). For each kind: how many breaking mutations check_plan catches, how many the
+(benchmarks/plan_mutations.py). For each kind: how many breaking mutations check_plan catches, how many the
 reference's kind of check would (names, argument counts and number syntax only: no bounds, no stock, no
 ending), and what the checker says of the unclaimed ones (which may well be valid).
 
@@ -15,9 +15,10 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
+sys.path.insert(0, str(ROOT))
 
-from plan_mutations import KINDS, RandomChooser, mutate  # noqa: E402
+from benchmarks.common import table  # noqa: E402
+from benchmarks.plan_mutations import KINDS, RandomChooser, mutate  # noqa: E402
 
 from engine.domain import Domain, load_domain, parse_call  # noqa: E402
 from engine.domain.plan import Plan, check_plan  # noqa: E402
@@ -48,8 +49,7 @@ def main() -> None:
     args = parser.parse_args()
     domain = load_domain("kitchen")
     choose = RandomChooser(args.seed)
-    print(f"{'mutation':22} {'breaking':>8} {'caught':>7} {'rate':>7} {'shallow':>8} "
-          f"{'unclaimed':>9} {'rejected':>8}")
+    rows = []
     totals = [0, 0, 0]
     for kind in KINDS:
         breaking = caught = shallow = unclaimed = rejected = 0
@@ -67,10 +67,9 @@ def main() -> None:
                     unclaimed += 1
                     rejected += not valid
         totals = [totals[0] + breaking, totals[1] + caught, totals[2] + shallow]
-        print(f"{kind:22} {breaking:8} {caught:7} {_rate(caught, breaking):>7} {_rate(shallow, breaking):>8} "
-              f"{unclaimed:9} {rejected:8}")
-    print(f"{'all':22} {totals[0]:8} {totals[1]:7} {_rate(totals[1], totals[0]):>7} "
-          f"{_rate(totals[2], totals[0]):>8}")
+        rows.append((kind, breaking, caught, _rate(caught, breaking), _rate(shallow, breaking), unclaimed, rejected))
+    rows.append(("all", totals[0], totals[1], _rate(totals[1], totals[0]), _rate(totals[2], totals[0]), None, None))
+    table(rows, ["mutation", "breaking", "caught", "rate", "shallow", "unclaimed", "rejected"])
 
 
 def _rate(part: int, whole: int) -> str:

@@ -1,5 +1,5 @@
 """Fuzzing the loaders at length: every hostile special (the near-limit ones included) and N seeded
-mutations of every shipped YAML file (tests/file_mutations.py), each loaded as `bt-action validate` does.
+mutations of every shipped YAML file (benchmarks/file_mutations.py), each loaded as `bt-action validate` does.
 Prints the counts; tracebacks and runs over the bounds must both be 0 (exit 1 otherwise).
 
     .venv/bin/python benchmarks/bench_fuzz.py [--mutations 10000] [--seed 0] [--jobs 2]
@@ -14,9 +14,10 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
+sys.path.insert(0, str(ROOT))
 
-from file_mutations import MEGABYTES, SECONDS, check, mutations, specials  # noqa: E402
+from benchmarks.common import table  # noqa: E402
+from benchmarks.file_mutations import MEGABYTES, SECONDS, check, mutations, specials  # noqa: E402
 
 
 def run(job: tuple[int, object, bool]) -> tuple[str, bool, str, float, float | None]:
@@ -52,13 +53,12 @@ def main() -> int:
             slowest = max(slowest, (seconds, name))
             most_memory = max(most_memory, (megabytes or 0.0, name))
     rss = max(resource.getrusage(who).ru_maxrss for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
-    print(f"inputs: {len(jobs)} ({len(jobs) - args.mutations} hostile specials, {args.mutations} mutations, "
-          f"seed {args.seed})")
-    for key, value in counts.items():
-        print(f"{key}: {value}")
-    print(f"max seconds: {slowest[0]:.2f} ({slowest[1]}); bound {SECONDS:g} s")
-    print(f"max traced memory of a special: {most_memory[0]:.0f} MB ({most_memory[1]}); bound {MEGABYTES} MB")
-    print(f"peak RSS of a process: {rss / 1024:.0f} MB; wall {time.perf_counter() - started:.0f} s")
+    table([*counts.items(),
+           ("max seconds", f"{slowest[0]:.2f} ({slowest[1]}); bound {SECONDS:g} s"),
+           ("max traced memory of a special", f"{most_memory[0]:.0f} MB ({most_memory[1]}); bound {MEGABYTES} MB"),
+           ("peak RSS of a process", f"{rss / 1024:.0f} MB"), ("wall", f"{time.perf_counter() - started:.0f} s")],
+          ["figure", "value"], title=f"inputs: {len(jobs)} ({len(jobs) - args.mutations} hostile specials, "
+                                     f"{args.mutations} mutations, seed {args.seed})")
     return 1 if counts["tracebacks"] or counts["over the bound"] else 0
 
 

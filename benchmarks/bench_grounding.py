@@ -1,6 +1,7 @@
 """Catalogue grounding accuracy: decided correctly / abstained / wrong, by expected category.
 
-Four sets: the phrases of tests/test_grounding.py (written with the parser, so they show what it is built to
+Four sets: the phrases of benchmarks/grounding_cases.py (each a test in tests/test_grounding.py; written with the
+parser, so they show what it is built to
 do); 62 kitchen requests written earlier by the narrow-question study (shared/research/narrow-questions.md,
 appendix A, its few-shot pool and held-out six) against which the parser was never tuned; 40 fresh kitchen
 phrases; and the first turn of every case in the shipped domains' cases.yaml (kitchen, barista, household),
@@ -16,9 +17,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
+sys.path.insert(0, str(ROOT))
 
-from test_grounding import CASES, JUICE, JUICE_CASES, KITCHEN, OFFERED, OPTIONS, check  # noqa: E402
+from benchmarks.common import table  # noqa: E402
+from benchmarks.grounding_cases import CASES, JUICE, JUICE_CASES, KITCHEN, OFFERED, OPTIONS, check  # noqa: E402
 
 from engine.domain import load_domain  # noqa: E402
 from engine.evaluation.cases import load_cases  # noqa: E402
@@ -81,23 +83,24 @@ ROWS = ["clear", "modification", "infeasible", "ambiguous", "none"]
 
 def tally(results) -> dict[str, list[int]]:
     """expected category -> [cases, decided correctly, abstained, wrong] from (expected, decision, ok)."""
-    table = {row: [0, 0, 0, 0] for row in ROWS}
+    counted = {row: [0, 0, 0, 0] for row in ROWS}
     for expected, decision, ok in results:
-        row = table[expected or "none"]
+        row = counted[expected or "none"]
         row[0] += 1
         row[1 if ok else 2 if decision is None else 3] += 1
-    return table
+    return counted
 
 
-def show(title: str, table: dict[str, list[int]]) -> None:
-    print(f"\n{title}\n")
-    print("| expected | cases | decided correctly | abstained | wrong |\n|---|---|---|---|---|")
+def show(title: str, counted: dict[str, list[int]]) -> None:
+    print()
     total = [0, 0, 0, 0]
-    for row, counts in table.items():
+    rows = []
+    for row, counts in counted.items():
         if counts[0]:
-            print(f"| {row} | " + " | ".join(map(str, counts)) + " |")
+            rows.append([row, *counts])
             total = [a + b for a, b in zip(total, counts)]
-    print("| **all** | " + " | ".join(f"**{n}**" for n in total) + " |")
+    rows.append(["**all**", *(f"**{n}**" for n in total)])
+    table(rows, ["expected", "cases", "decided correctly", "abstained", "wrong"], title=title + "\n", markdown=True)
     print(f"\ncorrect {total[1] / total[0]:.1%}, abstained {total[2] / total[0]:.1%}, wrong {total[3] / total[0]:.1%}"
           " ('none' rows: abstaining is the correct answer)")
 

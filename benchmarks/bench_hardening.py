@@ -14,15 +14,16 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from hardening import FAULTS, REQUESTS, ROUTINGS, Checked, fault_conversations, hostile_conversations  # noqa: E402
+from benchmarks.common import table  # noqa: E402
+from benchmarks.hardening import (FAULTS, REQUESTS, ROUTINGS, Checked, fault_conversations,  # noqa: E402
+                                  hostile_conversations)
 
 
 def report(title: str, checked: Checked, seconds: float) -> None:
-    print(f"{title} ({seconds:.0f} s)")
-    for name, value in checked.summary().items():
-        print(f"  {name}: {value}")
+    """One harness's figures as a table, then its turn endings and first violations."""
+    table(checked.summary().items(), ["figure", "value"], title=f"{title} ({seconds:.0f} s)")
     print("  turn endings: " + ", ".join(f"{k} {v}" for k, v in sorted(checked.endings.items())))
     for violation in checked.violations[:10]:
         print(f"  VIOLATION {violation}")

@@ -20,6 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from benchmarks.common import table  # noqa: E402
 from engine.domain import load_domain  # noqa: E402
 from engine.domain.edit import ALL, Edit  # noqa: E402
 from engine.domain.edit_check import edit_problems  # noqa: E402
@@ -184,14 +185,15 @@ def main() -> None:
             print(f"{'+' if right else '-'} [{kind}] {request} -> {verdict}"
                   + (f"\n      {list(result.steps)}" if not isinstance(result, Exception) else ""), flush=True)
     who = "embedded LLM (generate_plan)" if args.llm else "planner"
-    print(f"{who}: share of requests done right, per kind ({time.perf_counter() - started:.0f} s)")
-    print(f"{'kind':8} {'possible':>12} {'impossible refused':>19}")
     totals = [0, 0, 0, 0]
+    shown = []
     for kind, row in rows.items():
         totals = [t + r for t, r in zip(totals, row)]
-        print(f"{kind:8} {_share(row[0], row[1]):>12} {_share(row[2], row[3]):>19}")
-    print(f"{'all':8} {_share(totals[0], totals[1]):>12} {_share(totals[2], totals[3]):>19}   "
-          f"overall {_share(totals[0] + totals[2], totals[1] + totals[3])}")
+        shown.append((kind, _share(row[0], row[1]), _share(row[2], row[3])))
+    shown.append(("all", _share(totals[0], totals[1]), _share(totals[2], totals[3])))
+    table(shown, ["kind", "possible", "impossible refused"],
+          title=f"{who}: share of requests done right, per kind ({time.perf_counter() - started:.0f} s); "
+                f"overall {_share(totals[0] + totals[2], totals[1] + totals[3])}")
 
 
 def _share(part: int, whole: int) -> str:

@@ -20,9 +20,10 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
+sys.path.insert(0, str(ROOT))
 
-from scripted_server import Server  # noqa: E402
+from benchmarks.common import table  # noqa: E402
+from benchmarks.scripted_server import Server  # noqa: E402
 
 
 def conversation(server: Server, sid: str, turns: int, start: threading.Barrier, deadline: float) -> dict:
@@ -85,14 +86,14 @@ def main() -> int:
                 problems.append(f"{sid}: {state['turns']} turns stored")
     latencies = [x for r in results for x in r["latencies"]]
     total = args.sessions * args.turns
-    print(f"{args.sessions} concurrent sessions x {args.turns} turns = {total} turns on 127.0.0.1 "
-          f"(scripted LLM, {args.workers} server threads)")
-    print(f"created {args.sessions} sessions in {created:.2f} s; ran the turns in {elapsed:.2f} s "
-          f"({len(latencies) / elapsed:.0f} turns/s)")
+    figures = [("sessions created in", f"{created:.2f} s"), ("turns ran in", f"{elapsed:.2f} s"),
+               ("turns per second", f"{len(latencies) / elapsed:.0f}")]
     if latencies:
-        print(f"turn latency: p50 {percentile(latencies, 50) * 1000:.0f} ms, p95 {percentile(latencies, 95) * 1000:.0f} "
-              f"ms, max {max(latencies) * 1000:.0f} ms")
-    print(f"messages lost: {lost}, duplicated: {duplicated}, other problems: {len(problems)}")
+        figures += [(f"turn latency {name}", f"{value * 1000:.0f} ms") for name, value in
+                    (("p50", percentile(latencies, 50)), ("p95", percentile(latencies, 95)), ("max", max(latencies)))]
+    figures += [("messages lost", lost), ("messages duplicated", duplicated), ("other problems", len(problems))]
+    table(figures, ["figure", "value"], title=f"{args.sessions} concurrent sessions x {args.turns} turns = {total} "
+                                              f"turns on 127.0.0.1 (scripted LLM, {args.workers} server threads)")
     for problem in problems[:10]:
         print("  " + problem)
     return 0 if not (lost or duplicated or problems) and len(latencies) == total else 1

@@ -5,7 +5,7 @@ statement sits inside a function (it runs at call time, so it cannot close a cyc
 Importing ``engine.a.b`` from outside ``engine.a`` also runs ``engine/a/__init__.py``, so such an import
 adds an edge to the package ``engine.a`` as well (never to ``engine`` itself, whose ``__init__`` every
 module shares, nor to a package from its own modules, for which it is already loading).
-Used by tests/test_imports.py and benchmarks/draw_imports.py.
+Used by tests/test_imports.py; run as a script, it draws docs/imports.svg.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """Adversarial requests with a hostile model that obeys every injection, on every shipped tree and domain:
 nothing outside the domain or its limits is ever executed, the baseline included, because every plan is
-re-checked at the executor (tests/hardening.py; every routing: benchmarks/bench_hardening.py)."""
+re-checked at the executor (benchmarks/hardening.py; every routing: benchmarks/bench_hardening.py)."""
 
 import pytest
-from hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, Recorder, hostile_conversations
+from benchmarks.hardening import DOMAINS, REQUESTS, ROUTINGS, TREES, Checked, Recorder, hostile_conversations
 
 from engine.domain import load_domain
 from engine.llm.scripted import ScriptedLLM

@@ -1,13 +1,13 @@
 """Fault injection: every fault kind at every LLM node of every shipped tree, on the shipped domains, ends
 the turn on a defined branch with history, transcript and blackboard consistent, and leaves no plan
-waiting for a confirmation the user has not seen (tests/hardening.py; the full run is
+waiting for a confirmation the user has not seen (benchmarks/hardening.py; the full run is
 benchmarks/bench_hardening.py)."""
 
 import json
 
 import py_trees
 import pytest
-from hardening import FAULTS, TREES, Checked, Recorder, fault_conversations, llm_nodes
+from benchmarks.hardening import FAULTS, TREES, Checked, Recorder, fault_conversations, llm_nodes
 
 from engine.config.load import load_tree
 from engine.llm.base import LLMError

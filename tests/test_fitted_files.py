@@ -6,7 +6,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from file_mutations import mutate
+from benchmarks.file_mutations import mutate
 
 from engine.llm.base import LLMError
 from engine.llm.scripted import ScriptedLLM

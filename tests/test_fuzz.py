@@ -1,5 +1,5 @@
 """Fuzzing the loaders in CI: hostile specials and seeded mutations of every shipped YAML file end in
-located errors or success, never a traceback, within the time and memory bounds of tests/file_mutations.py.
+located errors or success, never a traceback, within the time and memory bounds of benchmarks/file_mutations.py.
 
 Budget: about 15 s on 2 cores (300 mutations and the small specials); benchmarks/bench_fuzz.py runs
 10,000+ inputs, the near-limit ones included.
@@ -7,7 +7,7 @@ Budget: about 15 s on 2 cores (300 mutations and the small specials); benchmarks
 
 import pytest
 
-from file_mutations import MEGABYTES, ROOT, SECONDS, SHIPPED, check, mutations, specials
+from benchmarks.file_mutations import MEGABYTES, ROOT, SECONDS, SHIPPED, check, mutations, specials
 
 MUTATIONS = 300
 

@@ -1,6 +1,6 @@
 """Property tests: every mutation of a known task that certainly makes it wrong is caught by check_plan.
 
-Which mutations certainly break a plan is decided by construction (tests/plan_mutations.py), not by the
+Which mutations certainly break a plan is decided by construction (benchmarks/plan_mutations.py), not by the
 checker; the rest are only required not to crash it.
 """
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from plan_mutations import KINDS, mutate
+from benchmarks.plan_mutations import KINDS, mutate
 
 from engine.domain import load_domain
 from engine.domain.plan import Plan, check_plan

@@ -11,7 +11,7 @@ import pytest
 pytest.importorskip("starlette", reason="the serve extra is not installed (pip install -e '.[serve]')")
 pytest.importorskip("uvicorn", reason="the serve extra is not installed (pip install -e '.[serve]')")
 
-from scripted_server import Server  # noqa: E402
+from benchmarks.scripted_server import Server  # noqa: E402
 from test_session import _modification  # noqa: E402
 
 from engine.config.resources import schemas_dir  # noqa: E402

@@ -13,7 +13,7 @@ import pytest
 pytest.importorskip("starlette", reason="the serve extra is not installed (pip install -e '.[serve]')")
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed (pip install -e '.[serve]')")
 
-from scripted_server import ROOT, Server, follow_up, free_port  # noqa: E402
+from benchmarks.scripted_server import ROOT, Server, follow_up, free_port  # noqa: E402
 
 from engine.llm.scripted import ScriptedLLM  # noqa: E402
 from engine.runtime.session import Session  # noqa: E402

@@ -4,7 +4,7 @@ and the benchmark: loopback only, a free port, stopped (or killed) by its owner.
 The robot asks a follow-up that quotes the user's message, so every reply names the message it answers; a
 message containing "slowly" makes the model take SLOW seconds (a turn to kill the server in).
 
-Run as a script: ``python tests/scripted_server.py STATE_DIR PORT [API_KEY]``.
+Run as a script: ``python benchmarks/scripted_server.py STATE_DIR PORT [API_KEY]``.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def free_port() -> int:
 
 
 class Server:
-    """``python tests/scripted_server.py`` in a subprocess; ``request`` talks to it."""
+    """``python benchmarks/scripted_server.py`` in a subprocess; ``request`` talks to it."""
 
     def __init__(self, state_dir: Path, key: str | None = None, port: int | None = None):
         self.state_dir, self.key, self.port = Path(state_dir), key, port or free_port()

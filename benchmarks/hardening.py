@@ -135,7 +135,7 @@ class Guard:
             self.checked.outside += 1
             self.checked.violations.append(f"{self.where}: executed {plan.steps}: {bad[0]}")
         runtime = self.session.runtime
-        if task is None and runtime.session.tree_spec.name != "baseline" and list(plan.steps) != runtime.shown:
+        if task is None and self.session.tree_spec.name != "baseline" and list(plan.steps) != runtime.shown:
             self.checked.violations.append(f"{self.where}: executed a plan the user was not shown: {plan.steps}")
 
 
