@@ -15,6 +15,9 @@ from typing import Any
 from .errors import RegistrationError
 
 KINDS = ("composite", "decorator", "condition", "action", "subtree")
+# What a node asks the model for (``NodeManifest.answers``): a calibrated yes/no, the option probabilities of a
+# KNOWNO prediction set, one option's letter, free text, or JSON.
+ANSWERS = ("yes_no", "options", "letter", "text", "json")
 RESERVED = ("type", "name", "description", "children", "params")
 _TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
@@ -49,6 +52,10 @@ class NodeManifest:
         template_params: parameters whose value is an inline Jinja2 template.
         template_vars: extra variables this node offers to its prompt or templates.
         llm: whether ticking the node calls an LLM (drawn distinctly).
+        answers: what the node asks the model for, one of ``ANSWERS`` (None: nothing, or an answer of
+            any shape): ``yes_no`` nodes get calibrated thresholds and ``options`` nodes a KNOWNO q-hat from
+            ``bt-action calibrate``, the oracle answers each kind from labels, and the checker requires the
+            node's prompts to declare the matching ``answer:`` (``prompt_answer``).
     """
 
     type: str
@@ -62,6 +69,12 @@ class NodeManifest:
     template_params: tuple[str, ...] = ()
     template_vars: tuple[str, ...] = ()
     llm: bool = False
+    answers: str | None = None
+
+    @property
+    def prompt_answer(self) -> str | None:
+        """The ``answer:`` the node's prompts must declare (an ``options`` node's prompt answers a letter)."""
+        return "letter" if self.answers == "options" else self.answers
 
     @property
     def children_range(self) -> tuple[int, int | None]:
@@ -99,6 +112,8 @@ class NodeRegistry:
             raise RegistrationError(f"node type '{manifest.type}': kind must be one of {', '.join(KINDS)}")
         if not manifest.description:
             raise RegistrationError(f"node type '{manifest.type}' needs a description")
+        if manifest.answers is not None and manifest.answers not in ANSWERS:
+            raise RegistrationError(f"node type '{manifest.type}': answers must be one of {', '.join(ANSWERS)}")
         named = set(manifest.params)
         for param in (*manifest.required, *manifest.prompt_params, *manifest.template_params,
                       *(p.name for p in manifest.ports)):

@@ -1,10 +1,13 @@
 """What a node may reach: a typed ``Runtime`` (conversation, calibration, services), never the ``Session``;
 calibration asks a node through ``Session.probe``."""
 
+from pathlib import Path
+
 import pytest
 
 from engine.config.build import build
 from engine.config.load import load_tree
+from engine.domain import load_domain
 from engine.errors import NodeExecutionError
 from engine.llm.scripted import ScriptedLLM
 from engine.nodes.base import EngineBehaviour
@@ -52,3 +55,64 @@ def test_probe_situates_one_question_and_restores_the_session(session):
         assert [m.content for m in node.runtime.conversation().history][1:] == ["hello", "Hi!", "pancakes please"]
         assert session.gateway.require_logprobs and session.gateway.budget > 10 ** 6
     assert (session.history, session.gateway.budget, session.gateway.require_logprobs) == before
+
+
+def _plugin_registry(answers):
+    """A registry with a plugin ``plugin_check``: an ``llm_check`` under another name, answering ``answers``."""
+    from engine.nodes.base import leaf
+    from engine.nodes.llm import LLMCheck
+
+    m = LLMCheck.manifest
+    registry = default_registry()
+
+    @leaf("plugin_check", "condition", "A plugin's yes/no check.", params=m.params, required=m.required,
+          ports=m.ports, prompt_params=m.prompt_params, template_vars=m.template_vars, llm=True, answers=answers)
+    class PluginCheck(LLMCheck):
+        """A plugin node."""
+
+    registry.register(PluginCheck.manifest)
+    return registry
+
+
+def _plugin_tree(tmp_path):
+    tree = tmp_path / "t.yaml"
+    tree.write_text(open("trees/bt_action.yaml").read().replace(
+        "{type: llm_check, name: is ambiguous,", "{type: plugin_check, name: is ambiguous,"
+    ).replace("prompts: prompts/bt_action.yaml", "prompts: " + str(Path("trees/prompts/bt_action.yaml").resolve())))
+    return tree
+
+
+@pytest.mark.parametrize("answers", ["yes_no", None])
+def test_a_plugin_yes_no_node_is_a_calibration_target(tmp_path, answers):
+    from engine.evaluation.fit_llm import targets
+
+    with Session(_plugin_tree(tmp_path), "kitchen", ScriptedLLM({}), registry=_plugin_registry(answers),
+                 calibration=None) as session:
+        found = {t.prompt: t for t in targets(session)}
+    if answers == "yes_no":
+        assert found["ambiguity"].kind == "yes_no" and found["ambiguity"].path.endswith("is_ambiguous")
+        assert found["ambiguity"].yes_means == ("ambiguous",)
+    else:
+        assert "ambiguity" not in found
+    assert found["task_options"].kind == "knowno"
+
+
+def test_the_oracle_answers_a_plugin_node_by_its_manifest(tmp_path):
+    from engine.evaluation import oracle
+
+    registry = _plugin_registry("yes_no")
+    tree = load_tree(_plugin_tree(tmp_path), registry)
+    llm = oracle.OracleLLM(tree, load_domain("kitchen"), registry=registry)
+    path = next(p for p, n in llm.nodes.items() if n.spec.type == "plugin_check")
+    case = type("Case", (), {"id": "c"})()
+    turn = type("Turn", (), {"user": "I'm hungry", "labels": {},
+                             "expect": type("Expect", (), {"category": "ambiguous", "reason_mentions": []})()})()
+    llm.begin_turn(case, turn)
+    assert llm.raw(path, [{"role": "user", "content": "?"}], max_tokens=5).text.startswith("yes")
+
+
+def test_a_manifest_with_an_unknown_answer_kind_is_refused():
+    from engine.errors import RegistrationError
+
+    with pytest.raises(RegistrationError, match="answers must be one of"):
+        _plugin_registry("maybe")

@@ -14,8 +14,6 @@ from .source import pointer_join
 from .spec import NodeSpec, TreeSpec
 
 GLOBAL_VARS = ("history", "user_input", "domain")
-ANSWER_BY_TYPE_PARAM = {"llm_check": "yes_no", "confirm": "yes_no", "llm_choice": "letter", "knowno": "letter",
-                        "shortlist": "letter", "llm_text": "text", "llm_json": "json", "plan_edit": "json"}
 
 
 def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:
@@ -134,7 +132,7 @@ def _prompts(tree, nodes, registry, written) -> list[ConfigError]:
                                    did_you_mean(name, prompts.prompts)))
                 continue
             used.add(name)
-            expected = ANSWER_BY_TYPE_PARAM.get(node.type)
+            expected = manifest.prompt_answer
             if expected and prompt.answer != expected:
                 errors.append(_err(tree, node, param, f"prompt '{name}' answers '{prompt.answer}' but a "
                                    f"'{node.type}' node needs '{expected}'", f"set answer: {expected} in the prompt"))

@@ -30,7 +30,7 @@ from ..runtime.calibration_data import (DATA_FILE, Calibration, KnownoFit, NodeF
 from ..runtime.session import Session
 from . import stats
 
-YES_NO_TYPES = ("llm_check", "confirm")
+KINDS = {"yes_no": "yes_no", "options": "knowno"}  # a node's manifest ``answers`` -> the target's kind
 NONE = "none"  # a KNOWNO label: the request means none of the known tasks
 MEASURED_PERMUTATIONS = (1, 3)
 
@@ -85,8 +85,8 @@ def targets(session: Session) -> list[Target]:
     """Every yes/no and KNOWNO prompt of the session's tree (first node per prompt)."""
     found: dict[str, Target] = {}
     for path, behaviour in session.nodes().items():
-        node_type = getattr(getattr(behaviour, "spec", None), "type", None)
-        kind = "yes_no" if node_type in YES_NO_TYPES else "knowno" if node_type == "knowno" else None
+        manifest = session.registry.get(getattr(getattr(behaviour, "spec", None), "type", None) or "")
+        kind = KINDS.get(manifest.answers or "") if manifest else None
         prompt = behaviour.params.get("prompt") if kind else None
         if prompt and kind and prompt not in found and behaviour.params.get("threshold") is None:
             found[prompt] = Target(prompt, kind, path, tuple(categories(behaviour.params.get("yes_means"))),

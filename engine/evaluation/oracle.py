@@ -25,7 +25,7 @@ from ..domain.plan import Plan, check_plan
 from ..domain.planner import PlanError, apply_edit
 from ..llm.base import Backend, Raw
 from ..nodes.llm import expected_answer
-from ..registry import default_registry
+from ..registry import NodeRegistry, default_registry
 
 _OPTION = re.compile(r"^\s*([A-Z])\) (.+?)\s*$", re.MULTILINE)
 NONE_TITLE = "none of these"
@@ -37,11 +37,12 @@ class OracleLLM(Backend):
     has_logprobs = False
     scorers = "llm"  # the oracle measures the tree's logic: it answers every node itself
 
-    def __init__(self, tree, domain, *, noise: float = 0.0, seed: int = 0):
+    def __init__(self, tree, domain, *, noise: float = 0.0, seed: int = 0, registry: NodeRegistry | None = None):
         self.model = "oracle" if not noise else f"oracle+noise{noise:g}"
         self.domain, self.noise = domain, noise
         self.rng = random.Random(seed)
-        built = build(tree, default_registry())
+        self.registry = registry or default_registry()  # the node types, whose manifests say what each asks
+        built = build(tree, self.registry)
         # the nodes that carry their spec (and, the leaves, their params)
         self.nodes: dict[str, Any] = {path: b for path, b in built.behaviours.items() if hasattr(b, "spec")}
         self.case: Any = None  # the case and turn being played: begin_turn sets them before any answer
@@ -58,9 +59,11 @@ class OracleLLM(Backend):
         """The answer the labels give for ``node`` (yes/no, a letter, JSON or text, by its type)."""
         behaviour: Any = self.nodes.get(node)
         node_type = behaviour.spec.type if behaviour else ""
-        if node_type in ("llm_check", "confirm"):
+        manifest = self.registry.get(node_type)
+        answers = manifest.answers if manifest else None
+        if answers == "yes_no":
             return Raw(self._yes_no(node, behaviour.params))
-        if node_type in ("knowno", "shortlist", "llm_choice"):
+        if answers in ("options", "letter"):
             return self._letter(messages[-1]["content"])
         if schema is not None:
             return Raw(json.dumps(self._json(schema)))

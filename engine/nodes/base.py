@@ -92,7 +92,8 @@ def _port(manifest: NodeManifest, name: str) -> Port:
 
 def leaf(type_name: str, kind: str, description: str, *, params: dict[str, dict] | None = None,
          required: tuple[str, ...] = (), ports: tuple[Port, ...] = (), prompt_params: tuple[str, ...] = (),
-         template_params: tuple[str, ...] = (), template_vars: tuple[str, ...] = (), llm: bool = False):
+         template_params: tuple[str, ...] = (), template_vars: tuple[str, ...] = (), llm: bool = False,
+         answers: str | None = None):
     """Class decorator: attach a manifest to an ``EngineBehaviour`` subclass."""
 
     def decorate(cls: type[EngineBehaviour]) -> type[EngineBehaviour]:
@@ -103,7 +104,7 @@ def leaf(type_name: str, kind: str, description: str, *, params: dict[str, dict]
             type=type_name, kind=kind, description=description,
             build=lambda spec, children, context: cls(spec, context),
             params=all_params, required=required, ports=ports, prompt_params=prompt_params,
-            template_params=template_params, template_vars=template_vars, llm=llm)
+            template_params=template_params, template_vars=template_vars, llm=llm, answers=answers)
         return cls
 
     return decorate

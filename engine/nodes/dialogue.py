@@ -40,7 +40,7 @@ class AwaitUser(EngineBehaviour):
 @leaf("confirm", "condition",
       "Judge with the LLM (yes/no) whether the user's latest message agrees to what the robot proposed.",
       params=CHECK_PARAMS, required=("prompt",), prompt_params=("prompt",),
-      ports=(Port("output", "out", "Where to store the decision (true/false)."),), llm=True)
+      ports=(Port("output", "out", "Where to store the decision (true/false)."),), llm=True, answers="yes_no")
 class Confirm(LLMCheck):
     """A yes/no check about the user's answer to a proposal (same scoring as ``llm_check``)."""
 

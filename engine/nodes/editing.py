@@ -22,7 +22,7 @@ from .base import PROMPT, EngineBehaviour, leaf
       ports=(Port("edit", "in", "Key holding the edit, e.g. from catalogue grounding.", "edit"),
              Port("output", "out", "Where to write the plan (the paper's JSON sequence).", "plan"),
              Port("errors", "out", "Where to write why the edit cannot be done.", "plan_errors")),
-      llm=True)
+      llm=True, answers="json")
 class PlanEdit(EngineBehaviour):
     """``plan_edit``: plan an edit of a known task from the actions' effects."""
     def run(self) -> Status:

@@ -68,7 +68,7 @@ def expected_answer(params: dict, category: str | None, labels: dict[str, bool])
       params=CHECK_PARAMS, required=("prompt",), prompt_params=("prompt",),
       ports=(Port("output", "out", "Where to store the decision (true/false)."),
              Port("reason", "out", "Also generate a one-sentence reason after the answer, in the same call, "
-                                   "and store it here.")), llm=True)
+                                   "and store it here.")), llm=True, answers="yes_no")
 class LLMCheck(EngineBehaviour):
     """``llm_check``: a yes/no question, decided against the node's threshold."""
     def run(self) -> Status:
@@ -114,7 +114,7 @@ class LLMCheck(EngineBehaviour):
                           "description": "Literal options (or give options_from)."}},
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
       ports=(Port("options_from", "in", "Key holding the list of options."),
-             Port("output", "out", "Where to write the chosen option.", "choice")), llm=True)
+             Port("output", "out", "Where to write the chosen option.", "choice")), llm=True, answers="letter")
 class LLMChoice(EngineBehaviour):
     """``llm_choice``: the model picks one of several options by letter."""
     def run(self) -> Status:
@@ -140,7 +140,7 @@ class LLMChoice(EngineBehaviour):
                            "description": "Jinja2 template said instead when the model's text is refused or "
                                           "the model cannot write this text well (calibrated)."}},
       required=("prompt",), prompt_params=("prompt",), template_params=("fallback",),
-      ports=(Port("output", "out", "Where to store the text.", "reply"),), llm=True)
+      ports=(Port("output", "out", "Where to store the text.", "reply"),), llm=True, answers="text")
 class LLMText(EngineBehaviour):
     """``llm_text``: the model writes a text, guarded, with a fallback."""
     def run(self) -> Status:
@@ -178,7 +178,7 @@ class LLMText(EngineBehaviour):
       required=("prompt", "schema"), prompt_params=("prompt",), template_vars=("errors",),
       ports=(Port("output", "out", "Where to store the parsed JSON.", "plan"),
              Port("feedback", "in", "Key with the checker's messages from the last attempt.", "plan_errors")),
-      llm=True)
+      llm=True, answers="json")
 class LLMJson(EngineBehaviour):
     """``llm_json``: the model writes a plan or an edit as JSON."""
     def run(self) -> Status:

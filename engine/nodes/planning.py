@@ -75,7 +75,7 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
       ports=(Port("task", "out", "The single task chosen.", "task"),
              Port("candidates", "out", "Tasks in the prediction set when it is not a singleton.", "candidates")),
-      llm=True)
+      llm=True, answers="options")
 class KnowNo(EngineBehaviour):
     """``knowno``: the conformal prediction set over the known tasks."""
     def run(self) -> Status:
@@ -126,7 +126,8 @@ def task_probabilities(node: EngineBehaviour, top_k: int | None):
                        "description": "Offer at most this many tasks."},
               "qhat": KNOWNO_QHAT},
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
-      ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),), llm=True)
+      ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),), llm=True,
+      answers="letter")
 class Shortlist(EngineBehaviour):
     """``shortlist``: the tasks the request most likely means, to offer by name."""
     def run(self) -> Status:
