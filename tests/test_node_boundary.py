@@ -116,3 +116,45 @@ def test_a_manifest_with_an_unknown_answer_kind_is_refused():
 
     with pytest.raises(RegistrationError, match="answers must be one of"):
         _plugin_registry("maybe")
+
+
+# -- one load pipeline: every file kind reports a schema error at FILE:LINE:COL with its YAML path ----------
+
+BAD_FILES = {
+    "domain": ("domain.yaml", "domain: broken\npersona:\n  name: 7\n"),
+    "cases": ("cases.yaml", "cases:\n  - id: a\n    turns: 5\n"),
+    "calibration": ("calibration.yaml", "examples:\n  - id: a\n    user: 5\n"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(BAD_FILES))
+def test_the_shared_pipeline_locates_a_schema_error_for_each_file_kind(tmp_path, kind):
+    import re
+
+    from engine.errors import ConfigErrors
+    from engine.evaluation.cases import load_cases
+    from engine.evaluation.fit_llm import load_examples
+
+    name, text = BAD_FILES[kind]
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    kitchen = load_domain("kitchen")
+    load = {"domain": lambda: load_domain(path), "cases": lambda: load_cases(kitchen, path),
+            "calibration": lambda: load_examples(kitchen, path)}[kind]
+    with pytest.raises(ConfigErrors) as info:
+        load()
+    first = str(list(info.value)[0])
+    assert re.match(rf"{re.escape(str(path))}:\d+:\d+: error: /\S*", first), first
+    assert all(e.line and e.file == str(path) for e in info.value)
+
+
+def test_the_pipeline_checks_only_a_schema_valid_document(tmp_path):
+    from engine.config.pipeline import load_document
+    from engine.errors import ConfigErrors
+
+    path = tmp_path / "cases.yaml"
+    path.write_text("cases:\n  - id: a\n    turns: 5\n", encoding="utf-8")
+    checked = []
+    with pytest.raises(ConfigErrors):
+        load_document(path, "cases", lambda doc: doc, check=lambda doc: checked.append(doc) or [])
+    assert checked == []

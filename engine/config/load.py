@@ -15,6 +15,7 @@ from ..errors import ConfigError, ConfigErrors, EngineError, did_you_mean, short
 from ..registry import NodeRegistry, default_registry
 from . import schema, source
 from .build import BuiltTree, Substitution, build
+from .pipeline import load_document  # noqa: F401 - the pipeline of domains, cases and calibration data
 from .check import check_tree
 from .prompts import PromptSet, prompt_set
 from .resources import trees_dir

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..config.pipeline import load_document
 from ..config.source import Document, pointer_join, read
 from ..errors import ConfigError, ConfigErrors
 from .calls import parse_call
@@ -13,15 +14,20 @@ from .find import domain_file, resolve_domain
 from .model import Domain, Persona, Step, Task, build_action, build_item, limits_of, mapping
 
 
+def _validate(doc: Document) -> list[ConfigError]:
+    """Schema and semantic checks in one pass (so one run shows every error), once the file is a domain."""
+    if not isinstance(doc.data, dict) or "domain" not in doc.data:  # not a domain: show nothing of it
+        return [doc.error("", "not a domain file: it has no top-level 'domain' key",
+                          "a domain file starts with `domain: NAME`")]
+    return check_document(doc)
+
+
 def _load(path: str | Path) -> tuple[Document | None, list[ConfigError]]:
     try:
         doc = read(domain_file(path))
     except ConfigErrors as exc:
         return None, list(exc.errors)
-    if not isinstance(doc.data, dict) or "domain" not in doc.data:  # not a domain: show nothing of it
-        return doc, [doc.error("", "not a domain file: it has no top-level 'domain' key",
-                               "a domain file starts with `domain: NAME`")]
-    return doc, check_document(doc)
+    return doc, _validate(doc)
 
 
 
@@ -35,10 +41,7 @@ def load_domain(path: str | Path) -> Domain:
 
     Raises ``ConfigErrors`` with every problem found.
     """
-    doc, errors = _load(resolve_domain(path))
-    if errors or doc is None:
-        raise ConfigErrors(errors)
-    return _build(doc)
+    return load_document(domain_file(resolve_domain(path)), "domain", _build, validate=_validate)
 
 
 def _build(doc: Document) -> Domain:

@@ -6,10 +6,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..config.schema import validate
-from ..config.source import Document, read
+from ..config.pipeline import load_document
+from ..config.source import Document
 from ..domain import Domain
-from ..errors import ConfigError, ConfigErrors, did_you_mean
+from ..errors import ConfigError, did_you_mean
 
 CASES_FILE = "cases.yaml"
 
@@ -64,11 +64,8 @@ def load_cases(domain: Domain, path: str | Path | None = None) -> list[Case]:
     path = Path(path) if path else cases_path(domain)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no cases; write them there (schema: schemas/cases.schema.json)")
-    doc = read(path)
-    errors = validate(doc, "cases") or check_cases(doc, domain)
-    if errors:
-        raise ConfigErrors(errors)
-    return [_case(raw) for raw in doc.data["cases"]]
+    return load_document(path, "cases", lambda doc: [_case(raw) for raw in doc.data["cases"]],
+                         check=lambda doc: check_cases(doc, domain))
 
 
 def check_cases(doc: Document, domain: Domain) -> list[ConfigError]:

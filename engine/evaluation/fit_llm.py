@@ -16,11 +16,9 @@ from datetime import date
 from pathlib import Path
 from typing import Any
 
+from ..config.pipeline import load_document
 from ..config.prompts import variables
-from ..config.schema import validate
-from ..config.source import read
 from ..domain import Domain
-from ..errors import ConfigErrors
 from ..llm.base import Backend
 from ..nodes.llm import categories, expected_answer
 from ..nodes.planning import option_runs, preselect, task_dict
@@ -55,13 +53,10 @@ def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Exampl
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no calibration data; write labelled examples there "
                                 f"(schema: schemas/calibration.schema.json)")
-    doc = read(path)
-    errors = validate(doc, "calibration") or check_examples(doc, domain)
-    if errors:
-        raise ConfigErrors(errors)
-    examples = [Example(raw["id"], raw["user"], tuple(next(iter(m.items())) for m in raw.get("history", [])),
-                        raw.get("category"), raw.get("task"), dict(raw.get("labels", {})))
-                for raw in doc.data["examples"]]
+    examples = load_document(path, "calibration", lambda doc: [
+        Example(raw["id"], raw["user"], tuple(next(iter(m.items())) for m in raw.get("history", [])),
+                raw.get("category"), raw.get("task"), dict(raw.get("labels", {}))) for raw in doc.data["examples"]],
+        check=lambda doc: check_examples(doc, domain))
     return examples, path
 
 
