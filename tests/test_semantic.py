@@ -171,3 +171,28 @@ def test_greetings_around_a_named_task_do_not_stop_it_but_an_unknown_word_does()
     with session() as s:
         reply = s.send("The bacon and egg sandwich with kumquat jam")
     assert not reply.done and reply.plan is None
+
+
+def test_small_talk_is_free_of_every_shipped_domains_words_and_trains_the_heads():
+    import re
+
+    from engine.domain import load_domain
+    from engine.semantic.small_talk import small_talk
+
+    texts = small_talk()
+    assert len(texts) >= 20 and len(set(texts)) == len(texts)
+    said = {w for t in texts for w in re.findall(r"[a-z]+", t.lower())}
+    for name in ("kitchen", "barista", "household"):
+        domain = load_domain(name)
+        names = {w for item in domain.items.values() for n in (item.name, *item.synonyms)
+                 for w in re.findall(r"[a-z]+", n.lower()) if len(w) > 3}
+        names |= {w for t in domain.tasks.values() for w in re.findall(r"[a-z]+", t.title.lower()) if len(w) > 3}
+        assert not said & names, f"small talk names {name} words: {sorted(said & names)}"
+    from engine.semantic.encoder import default_encoder
+    from engine.semantic.fit import samples, with_small_talk
+    from engine.evaluation.fit_llm import load_examples
+
+    kitchen = load_domain("kitchen")
+    examples = load_examples(kitchen)[0]
+    assert len(with_small_talk(examples)) == len(examples) + len(texts)
+    assert {s.example.category for s in samples([kitchen], default_encoder())[len(examples):]} == {"fallback"}

@@ -119,12 +119,16 @@ class Scorers:
         self._cache.clear()
 
     def _bank(self, encoder: Any):
-        """The domain's labelled calibration requests, embedded (for the neighbour features)."""
+        """The domain's labelled calibration requests and the shipped small talk, embedded (for the neighbour
+        features)."""
         if self._bank_cache is None:
             from ..evaluation.fit_llm import load_examples
+            from ..semantic.small_talk import CATEGORY, small_talk
 
             examples, _ = load_examples(self.domain)
-            self._bank_cache = (encoder.embed([e.user for e in examples]), [e.category for e in examples])
+            chatter = small_talk()
+            self._bank_cache = (encoder.embed([*(e.user for e in examples), *chatter]),
+                                [*(e.category for e in examples), *[CATEGORY] * len(chatter)])
         return self._bank_cache
 
     # -- yes/no ----------------------------------------------------------------------------------

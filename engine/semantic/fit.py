@@ -23,6 +23,10 @@ from .encoder import CachedEncoder, Encoder, default_encoder
 from .features import Situation, domain_texts, embeddings, feature_names, featurize, neighbours
 from .heads import DEFAULT_C, FOLDS, cross_fit, fit, folds, softmax
 from .knowno import TaskModel, fit_beta, prototypes
+from .small_talk import CATEGORY as SMALL_TALK_CATEGORY
+from .small_talk import PATH as SMALL_TALK
+from .small_talk import PREFIX as SMALL_TALK_ID
+from .small_talk import small_talk
 from .store import HeadSet, KnownoHead, NodeHead
 
 HELD_OUT = 0.4
@@ -85,11 +89,17 @@ class FitReport:
         return "\n".join(lines)
 
 
+def with_small_talk(examples: list[Example]) -> list[Example]:
+    """A domain's calibration examples followed by the shipped small talk (training only, never measured)."""
+    return [*examples, *(Example(f"{SMALL_TALK_ID}{i}", text, category=SMALL_TALK_CATEGORY)
+                         for i, text in enumerate(small_talk(), 1))]
+
+
 def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
     """Every calibration example of ``domains`` as a sample."""
     out = []
     for domain in domains:
-        examples, _ = load_examples(domain)
+        examples = with_small_talk(load_examples(domain)[0])
         sits = [situation(e) for e in examples]
         feats, embs = featurize(sits, domain, encoder), embeddings(sits, encoder)
         near = neighbours(embs, embs, [e.category for e in examples], list(range(len(examples))))
@@ -111,7 +121,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
         s.features = np.concatenate([s.scalars, s.near]) if own else s.scalars
     session = Session(tree, domains[0], NoLLM(), calibration=None)
     scorer = Scorer(session)
-    hashes = "+".join(data_hash(d.path.parent / "calibration.yaml") for d in domains)
+    hashes = "+".join([*(data_hash(d.path.parent / "calibration.yaml") for d in domains), data_hash(SMALL_TALK)])
     heads = HeadSet(encoder.name, [d.name for d in domains], hashes, date.today().isoformat(),
                     feature_names(own), seed=seed)
     report = FitReport(heads)
@@ -183,7 +193,8 @@ def _beta(sims: list[np.ndarray], truth: list[int]) -> float:
 
 
 def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own: bool) -> KnownoHead | None:
-    rows = [s for s in data if true_option(s.example) is not None]
+    # KNOWNO's coverage and q-hat are the domain's own requests' (small talk would make both look better)
+    rows = [s for s in data if true_option(s.example) is not None and not s.example.id.startswith(SMALL_TALK_ID)]
     if len(rows) < 10:
         return None
     is_none = np.array([true_option(s.example) == NONE for s in rows])
@@ -245,8 +256,9 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
     from ..runtime.session import Session
 
     encoder = CachedEncoder(encoder or default_encoder())
-    examples, _ = _load(domain)
-    usable = [e for e in examples if e.category and "user_agrees" not in e.labels]
+    examples = with_small_talk(_load(domain)[0])  # the small talk always trains, never is measured
+    usable = [e for e in examples if e.category and "user_agrees" not in e.labels and
+              not e.id.startswith(SMALL_TALK_ID)]
     rng = np.random.default_rng(seed)
     order = rng.permutation(len(usable))
     parts = [order[i::k] for i in range(k)]
