@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from typing import Any
 from pathlib import Path
 
 from ..errors import ConfigErrors, EngineError
@@ -140,9 +141,9 @@ def cmd_domains(args: argparse.Namespace) -> int:
     """``bt-action domains``: list the domains found, where from, and their size or errors."""
     from ..domain import find_domains, load_domain
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name, found in find_domains().items():
-        row = {"name": name, "title": None, "source": found.source, "path": str(found.path),
+        row: dict[str, Any] = {"name": name, "title": None, "source": found.source, "path": str(found.path),
                "actions": None, "items": None, "tasks": None}
         try:
             domain = load_domain(found.path)
@@ -155,14 +156,14 @@ def cmd_domains(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(rows, indent=2, ensure_ascii=False))
     else:
-        table = [("NAME", "TITLE", "SOURCE", "ACTIONS", "ITEMS", "TASKS", "PATH")]
+        table: list[tuple[str, ...]] = [("NAME", "TITLE", "SOURCE", "ACTIONS", "ITEMS", "TASKS", "PATH")]
         table += [(r["name"], r["title"] or f"(invalid: {len(r['errors'])} errors)", r["source"],
                    *(str(r[k]) if r[k] is not None else "-" for k in ("actions", "items", "tasks")), r["path"])
                   for r in rows]
         widths = [max(map(len, column)) for column in zip(*table)][:-1]  # the path, last, is not padded
-        for row in table:
-            cells = [c.rjust(w) if i in (3, 4, 5) else c.ljust(w) for i, (c, w) in enumerate(zip(row, widths))]
-            print("  ".join([*cells, row[-1]]))
+        for line in table:
+            cells = [c.rjust(w) if i in (3, 4, 5) else c.ljust(w) for i, (c, w) in enumerate(zip(line, widths))]
+            print("  ".join([*cells, line[-1]]))
     return 1 if any("errors" in r for r in rows) else 0
 
 

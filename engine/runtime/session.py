@@ -163,7 +163,7 @@ class Session:
         self.gateway = Gateway(llm, budget=budget, turn_seconds=turn_timeout)
         self.executor = executor or LogExecutor()
         self.calibration = attach(self.domain.path, llm.model, self.tree_spec.prompts, calibration)
-        mode: str = scorers or getattr(llm, "scorers", "auto")
+        mode: str = scorers or getattr(llm, "scorers", None) or "auto"
         self.scorers = Scorers(self.domain, self.calibration, mode, heads)
         self.max_ticks = max_ticks
         self.history: list[Message] = []

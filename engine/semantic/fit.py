@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from datetime import date
+from collections.abc import Set as AbstractSet
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -109,7 +111,7 @@ def samples(domains: list[Domain], encoder: Encoder) -> list[Sample]:
 
 def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: int = 0,
               encoder: Encoder | None = None, own_prototypes: bool | None = None,
-              exclude: set[str] = frozenset(), threshold_range: tuple[float, float] | None = None) -> FitReport:
+              exclude: AbstractSet[str] = frozenset(), threshold_range: tuple[float, float] | None = None) -> FitReport:
     """Fit every head of ``tree``'s prompts on the calibration data of ``domains`` (one: the domain's own
     heads; several: a cross-domain prior, whose KNOWNO uses each domain's task texts only)."""
     from ..runtime.session import Session
@@ -121,7 +123,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
         s.features = np.concatenate([s.scalars, s.near]) if own else s.scalars
     session = Session(tree, domains[0], NoLLM(), calibration=None)
     scorer = Scorer(session)
-    hashes = "+".join([*(data_hash(d.path.parent / "calibration.yaml") for d in domains), data_hash(SMALL_TALK)])
+    hashes = "+".join([*(data_hash(_folder(d) / "calibration.yaml") for d in domains), data_hash(SMALL_TALK)])
     heads = HeadSet(encoder.name, [d.name for d in domains], hashes, date.today().isoformat(),
                     feature_names(own), seed=seed)
     report = FitReport(heads)
@@ -131,7 +133,7 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
             y = np.array([bool(target.label(s.example)) for s in rows])
             if len(rows) < 6 or len(set(y)) < 2:
                 continue
-            x = np.stack([s.features for s in rows])
+            x = _features(rows)
             oof = cross_fit(x, y, "scalars", seed=seed)
             heads.nodes[target.prompt] = _node_head(x, y, oof, threshold_range or THRESHOLD_RANGE)
             report.oof[target.prompt] = {s.example.id: float(p) for s, p in zip(rows, oof)}
@@ -140,6 +142,18 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
             if fitted:
                 heads.knowno[target.prompt] = fitted
     return report
+
+
+def _folder(domain: Domain) -> Path:
+    """The folder of a domain loaded from a file (a domain's calibration data lives beside it)."""
+    assert domain.path is not None, f"domain {domain.name} was not loaded from a file"
+    return domain.path.parent
+
+
+def _features(rows: list[Sample]) -> np.ndarray:
+    """The heads' inputs of ``rows``, one row each (``fit_heads`` sets them before any fitting)."""
+    assert all(s.features is not None for s in rows)
+    return np.stack([s.features for s in rows])  # type: ignore[misc]  # narrowed by the assert above
 
 
 def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray, bounds: tuple[float, float]) -> NodeHead:
@@ -155,13 +169,13 @@ def _node_head(x: np.ndarray, y: np.ndarray, oof: np.ndarray, bounds: tuple[floa
 def _task_model(train: list[Sample], encoder: Encoder, own: bool) -> TaskModel:
     """The none-head, beta and (for a domain's own model) the prototypes, from ``train`` only."""
     y_none = np.array([true_option(s.example) == NONE for s in train])
-    none = fit(np.stack([s.features for s in train]), y_none, "scalars", DEFAULT_C)
+    none = fit(_features(train), y_none, "scalars", DEFAULT_C)
     protos: dict[str, np.ndarray] = {}
     if own:
         d = train[0].domain
         texts = domain_texts(d, encoder)
         tasked = [s for s in train if true_option(s.example) not in (None, NONE)]
-        protos = prototypes(texts.task_ids, texts.tasks, [true_option(s.example) for s in tasked],
+        protos = prototypes(texts.task_ids, texts.tasks, [str(true_option(s.example)) for s in tasked],
                             np.stack([s.embedding for s in tasked]) if tasked else np.zeros((0, encoder.dim)))
     model = TaskModel(none, 20.0, protos)
     sims, truth = [], []
