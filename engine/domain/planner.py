@@ -19,12 +19,13 @@ raises ``PlanError`` saying why.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from ..errors import EngineError, did_you_mean
 from .calls import Arg
 from .edit import ALL, Edit
-from .model import Action, Domain, Item, Param, Task, allowed_items, resolve_item_ref
+from .model import Action, Domain, Task, allowed_items, resolve_item_ref
+from .params import arg_choices, high, low, placer_spot, placing
 from .plan import Plan, check_plan
 from .simulation import makers, over_limits, run, users
 
@@ -92,7 +93,7 @@ class Planner:
         self.domain = domain
         self.task: Task = domain.tasks[task_id]
         self.base: list[PlanStep] = [(s.action, tuple(s.args)) for s in self.task.steps]
-        self.placers = [a for a in domain.actions.values() if _placing(a)]
+        self.placers = [a for a in domain.actions.values() if placing(a)]
 
     # -- what steps do --------------------------------------------------------------------------
 
@@ -107,7 +108,7 @@ class Planner:
 
     def placement(self, step: PlanStep) -> tuple[str, int] | None:
         """(item, index of its count) when the step places an item: uses it up and makes nothing."""
-        spot = _placing(self.domain.actions[step[0]])
+        spot = placing(self.domain.actions[step[0]])
         return (str(step[1][spot[0]]), spot[1]) if spot else None
 
     def placed(self, steps: Sequence[PlanStep], item: str) -> int:
@@ -160,7 +161,7 @@ class Planner:
 
     def _placers_of(self, item: str) -> list[Action]:
         return [a for a in self.placers
-                if item in allowed_items(a.params[_placer_spot(a)[0]], self.domain.items)]
+                if item in allowed_items(a.params[placer_spot(a)[0]], self.domain.items)]
 
     # -- edits ------------------------------------------------------------------------------------
 
@@ -266,7 +267,7 @@ class Planner:
         and leads to a balanced plan."""
         errors = []
         for action in dict.fromkeys(a for a in actions if a in self._placers_of(item)):
-            spot = _placer_spot(action)
+            spot = placer_spot(action)
             args = self._defaults(action, steps)
             args[spot[0]], args[spot[1]] = item, 1
             try:
@@ -282,7 +283,7 @@ class Planner:
         used = next((list(args) for name, args in reversed(steps) if name == action.name), None)
         if used is not None and len(used) == len(action.params):
             return used
-        return [next(iter(_arg_choices(p, self.domain.items)), p.name) for p in action.params]
+        return [next(iter(arg_choices(p, self.domain.items)), p.name) for p in action.params]
 
     def set(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
         """The steps delivering exactly ``count`` of ``item``, shared among the steps that place it."""
@@ -320,7 +321,7 @@ class Planner:
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.is_count]  # a measure (unit:) is never scaled
             if numbers:
-                scaled = tuple(max(_low(params[i]), round_count(float(a) * factor)) if i in numbers else a
+                scaled = tuple(max(low(params[i]), round_count(float(a) * factor)) if i in numbers else a
                                for i, a in enumerate(args))
                 out += self._sized((name, scaled), numbers[0], int(scaled[numbers[0]]))
             elif any(v > 0 for v in self.net((name, args)).values()):
@@ -350,7 +351,7 @@ class Planner:
         param = self.domain.actions[step[0]].params[index]
         out = []
         while count > 0:
-            part = min(count, _high(param))
+            part = min(count, high(param))
             out.append((step[0], step[1][:index] + (part,) + step[1][index + 1:]))
             count -= part
         return out
@@ -369,7 +370,7 @@ class Planner:
             return steps[:index] + steps[index + 1:]
         k = [p.name for p in action.params].index(quantity)
         count = int(args[k]) + delta
-        if count < _low(action.params[k]):
+        if count < low(action.params[k]):
             return steps[:index] + steps[index + 1:]
         return steps[:index] + self._sized(steps[index], k, count) + steps[index + 1:]
 
@@ -408,7 +409,7 @@ class Planner:
         for action, values in makers(item, self.domain.actions, self.domain.items):
             args: list[Arg] = []
             for param in action.params:
-                choices = _arg_choices(param, self.domain.items)
+                choices = arg_choices(param, self.domain.items)
                 if param.name in values:
                     args.append(values[param.name])
                 elif len(choices) == 1:
@@ -418,47 +419,3 @@ class Planner:
             else:
                 return action.name, tuple(args)
         return None
-
-
-def _arg_choices(param: Param, items: Mapping[str, Item]) -> list[Arg]:
-    """The arguments a new step may pass for ``param``: the items it allows, a choice's values (passed
-    through as they are), or a number's ``min``."""
-    if param.type == "item":
-        return list(allowed_items(param, items))
-    if param.type == "choice":
-        return list(param.values)
-    return [_low(param)]
-
-
-def _low(param: Param) -> int:
-    """A number parameter's ``min`` (the domain schema requires it)."""
-    assert param.min is not None, param.name
-    return param.min
-
-
-def _high(param: Param) -> int:
-    """A number parameter's ``max`` (the domain schema requires it)."""
-    assert param.max is not None, param.name
-    return param.max
-
-
-def _placer_spot(action: Action) -> tuple[int, int]:
-    """``_placing`` of an action known to place an item (one of ``Planner.placers``)."""
-    spot = _placing(action)
-    assert spot is not None, action.name
-    return spot
-
-
-def _placing(action: Action) -> tuple[int, int] | None:
-    """(index of the item parameter, index of the count) when ``action`` uses up ``$item: $count`` and
-    makes nothing it did not use (it places the item where the result is assembled)."""
-    names = [p.name for p in action.params]
-    if not set(action.produces) <= set(action.consumes):
-        return None
-    for key, quantity in action.consumes.items():
-        if (key.startswith("$") and not key.startswith("${") and isinstance(quantity, str)
-                and key[1:] in names and quantity[1:] in names):
-            item, count = names.index(key[1:]), names.index(quantity[1:])
-            if action.params[item].type == "item" and action.params[count].is_count:
-                return item, count
-    return None
