@@ -308,3 +308,34 @@ def test_guards_pass_the_cases_with_a_perfect_llm(domain_name, case_id):
     tree = load_tree(resolve_tree("bt_action_plus"))
     result = run_case(tree, domain, OracleLLM(tree, domain), case)
     assert result.passed, [(t.user, t.failures, t.text) for t in result.turns if not t.passed]
+
+
+SOCIAL_CASES = [
+    ("Thanks, bye!", ("thanks", "bye")),
+    ("hello there", ("greeting",)),
+    ("Good evening, Gregory!", ("greeting",)),  # the robot's name is no request
+    ("ok, cheers", ("thanks",)),
+    ("Thanks, and pancakes please", ()),  # a task named: a request, not small talk
+    ("hi, I could eat something", ()),  # a vague request
+    ("no thanks", ()),  # an answer, not small talk
+    ("hello, can you help?", ()),
+]
+
+
+@pytest.mark.parametrize("text, kinds", SOCIAL_CASES, ids=[c[0] for c in SOCIAL_CASES])
+def test_small_talk_alone_is_read_and_anything_more_is_not(text, kinds):
+    from engine.grounding.decide import social
+
+    assert social(ground(text, KITCHEN), KITCHEN) == kinds
+
+
+def test_the_default_robot_answers_thanks_and_goodbye_without_listing_or_guessing():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        hello = s.send("Good morning, Gregory!")
+        bye = s.send("Thanks, bye!")
+    assert hello.category == bye.category == "fallback" and not hello.calls and not bye.calls
+    assert hello.text.startswith("Hello! What can I do for you? I can do these: bacon and egg sandwich")
+    assert bye.text == "You're welcome! Goodbye, see you soon!"

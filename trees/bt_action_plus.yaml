@@ -3,7 +3,8 @@
 # bt_action_plus: our tree. The paper's decisions, in this order of trust:
 #  1. Catalogue grounding (no LLM call): a request that names a known task, an edit of one over known
 #     items, something the domain lacks or a quantity beyond its limits, or several tasks at once is
-#     decided deterministically. The parse is conservative: when it is unsure it abstains.
+#     decided deterministically, and so is a message of hello, thanks or goodbye alone. The parse is
+#     conservative: when it is unsure it abstains.
 #  2. Calibrated LLM checks (the paper's tree) for what grounding left open. A check that calibration
 #     found uninformative for the model in use is not asked: the tree asks the user instead
 #     (`when_uninformative`), so a coin flip never executes anything.
@@ -83,6 +84,19 @@ root:
               children:
                 - {type: catalogue_guard, name: names several tasks, decides: ambiguous, candidates: candidates}
                 - {type: subtree, name: offer grounded candidates, ref: bt_action.yaml#offer_candidates}
+            - type: sequence
+              name: grounded small talk
+              children:
+                - {type: catalogue_guard, name: says only hello thanks or goodbye, decides: fallback}
+                - type: say
+                  name: answer small talk
+                  category: fallback
+                  text: >-
+                    {% set said = grounding.social %}{% if 'thanks' in said %}You're welcome! {% endif %}{% if
+                    'bye' in said %}Goodbye, see you soon!{% else %}{% if 'thanks' in said %}Anything else?{% elif
+                    'greeting' in said %}Hello! What can I do for you?{% endif %} I can do these: {% for t in
+                    domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{% endfor %}.{% endif %}
+                - {type: await_user, name: wait after small talk}
             - {type: subtree, name: ask the model, ref: calibrated_checks}
 
 subtrees:

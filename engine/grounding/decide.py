@@ -9,7 +9,9 @@ from typing import Any
 from ..domain import Domain, Task, resolve_item_ref
 from ..domain.edit import ALL, Edit
 from ..domain.simulation import item_limit
+from .lexicon import lexicon
 from .parse import Grounding
+from .words import FILLER, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -237,3 +239,18 @@ def _edit_over_bounds(edit: Edit, domain: Domain, said: dict[str, str]) -> str |
             if wanted > bound:
                 return _too_many(wanted, said.get(item) or item.replace("_", " "), bound, stocked)
     return None
+
+
+def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
+    """The kinds of small talk (``thanks``, ``bye``, ``greeting``) of a message that asks for nothing else:
+    grounding found no task, item, change or unknown thing, and every word is social, filler or the robot's
+    name ("Thanks, bye!", "Good morning, Pip!"). Empty when the message says anything more."""
+    g = grounding
+    if g.tasks or g.items or g.changes or g.unknown or g.heads or g.partial or g.quantities:
+        return ()
+    said = [t for t in tokenize(g.text) if t not in PUNCT]
+    names = lexicon(domain).names
+    allowed = FILLER | SOCIAL_COMPANY | set().union(*SOCIAL.values())
+    if not said or any(t not in allowed and stem(t) not in names for t in said):
+        return ()
+    return tuple(kind for kind, words in SOCIAL.items() if any(t in words for t in said))

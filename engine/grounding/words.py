@@ -64,6 +64,12 @@ EXPLICIT_ADD = {"add", "plus", "topped"}  # edit words saying an item goes on to
 FACTORS = {"double": 2.0, "triple": 3.0, "half": 0.5, "more": 2.0}
 SWAP_LINKS = {"for", "with", "to", "by", "into"}
 SUBJECTS = {"you", "we", "i", "it", "there", "the", "a", "an", "any", "this", "that", "they", "he", "she"}
+# Social words: a message of these (and of filler words and the robot's name) alone asks for nothing.
+SOCIAL = {"thanks": {"thanks", "thank", "cheers", "ta", "thx", "appreciate", "appreciated", "grateful"},
+          "bye": {"bye", "goodbye", "farewell", "goodnight", "later"},
+          "greeting": {"hello", "hi", "hey", "hiya", "howdy", "greetings", "morning", "afternoon", "evening"}}
+SOCIAL_COMPANY = {"see", "soon", "all", "everything", "nice", "day", "night", "dear", "mate", "friend", "buddy",
+                  "lot", "ever", "again", "yet"}  # words that go with them ("that's all, see you soon")
 PUNCT = {",", ".", "?", "!", ";", ":"}
 HARD_STOPS = {".", "?", "!", ";"}
 _CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b", " not"), (r"'d\b", " would"),

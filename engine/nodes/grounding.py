@@ -5,13 +5,14 @@ from __future__ import annotations
 from py_trees.common import Status
 
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
+from ..grounding.decide import social
 from ..grounding.words import FILLER, OPS_WORDS
 from ..registry import Port
 from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
-DECIDES = ["clear", "modification", "infeasible", "ambiguous"]
+DECIDES = ["clear", "modification", "infeasible", "ambiguous", "fallback"]  # fallback: small talk alone
 LOOSE = ["stray", "unnamed", "doubts", "edit_words", "tasks", "unknown", "items", "changes", "quantities"]
 # Edit words that change a task whatever follows them; "with", "no", "just", "more" also sit in task names
 # and everyday requests, so alone they say nothing.
@@ -21,7 +22,8 @@ EDIT_WORDS = OPS_WORDS - {"with", "no", "just", "more", "hold", "leave", "change
 
 @leaf("ground_request", "action",
       "Parse the user's latest message against the domain's catalogue (tasks, items, quantities, edit words, "
-      "offered options) without an LLM call, and write the grounding with its decision (null when unsure).",
+      "offered options) without an LLM call, and write the grounding with its decision (null when unsure; "
+      "fallback for small talk alone, whose kinds go in 'social').",
       ports=(Port("output", "out", "Where to write the grounding (a plain dict with a 'decision').", "grounding"),
            Port("offered", "in", "Key holding the tasks just offered (task dicts or ids); by default the tasks "
                                  "named in the robot's previous message.")))
@@ -34,10 +36,12 @@ class GroundRequest(EngineBehaviour):
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
         previous = _previous_robot(conversation)
         grounding = ground(conversation.user_input, domain, offered=ids, previous=previous)
-        decision = decide(grounding, domain) or _answer(conversation.user_input, previous, domain)
+        talk = social(grounding, domain)
+        decision = decide(grounding, domain) or _answer(conversation.user_input, previous, domain) or \
+            (Decision("fallback") if talk else None)
         lenient = decision or decide(grounding, domain, lenient=True)
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
-                              "lenient": lenient.as_dict() if lenient else None})
+                              "lenient": lenient.as_dict() if lenient else None, "social": list(talk)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
