@@ -64,6 +64,13 @@ EXPLICIT_ADD = {"add", "plus", "topped"}  # edit words saying an item goes on to
 FACTORS = {"double": 2.0, "triple": 3.0, "half": 0.5, "more": 2.0}
 SWAP_LINKS = {"for", "with", "to", "by", "into"}
 SUBJECTS = {"you", "we", "i", "it", "there", "the", "a", "an", "any", "this", "that", "they", "he", "she"}
+# Words of conversation around a request (greetings, politeness, time of day, how one feels): never a part of
+# what is asked for, so a request that only adds these to a task's name still names just that task.
+CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "tomorrow", "yesterday", "lunch",
+           "dinner", "hello", "hiya", "howdy", "thanks", "thank", "cheers", "ta", "sorry", "excuse", "pardon",
+           "por", "favor", "gracias", "merci", "danke", "bitte", "grazie", "prego", "hungry", "starving",
+           "famished", "peckish", "thirsty", "tired", "absolutely", "totally", "really", "honestly", "lovely",
+           "sounds", "sound", "mate", "love", "dear", "buddy", "friend"}
 # Social words: a message of these (and of filler words and the robot's name) alone asks for nothing.
 SOCIAL = {"thanks": {"thanks", "thank", "cheers", "ta", "thx", "appreciate", "appreciated", "grateful"},
           "bye": {"bye", "goodbye", "farewell", "goodnight", "later"},

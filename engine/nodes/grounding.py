@@ -6,7 +6,7 @@ from py_trees.common import Status
 
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.decide import social
-from ..grounding.words import FILLER, OPS_WORDS
+from ..grounding.words import CHATTER, FILLER, OPS_WORDS
 from ..registry import Port
 from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
@@ -158,15 +158,6 @@ def _name_words(task) -> set[str]:
     """The stemmed words of a task's names."""
     texts = [task.id.replace("_", " "), task.title, *task.aliases]
     return {stem(t) for text in texts for t in tokenize(text) if t.isalpha()}
-
-
-# Words of conversation around a request (greetings, politeness, time of day, how one feels): never a part of
-# what is asked for, so a request that only adds these to a task's name still names just that task.
-CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "tomorrow", "yesterday", "lunch",
-           "dinner", "hello", "hiya", "howdy", "thanks", "thank", "cheers", "ta", "sorry", "excuse", "pardon",
-           "por", "favor", "gracias", "merci", "danke", "bitte", "grazie", "prego", "hungry", "starving",
-           "famished", "peckish", "thirsty", "tired", "absolutely", "totally", "really", "honestly", "lovely",
-           "sounds", "sound", "mate", "love", "dear", "buddy", "friend"}
 
 
 def _sounds_like_any(word: str, words: set[str]) -> bool:
