@@ -339,3 +339,15 @@ def test_the_default_robot_answers_thanks_and_goodbye_without_listing_or_guessin
     assert hello.category == bye.category == "fallback" and not hello.calls and not bye.calls
     assert hello.text.startswith("Hello! What can I do for you? I can do these: bacon and egg sandwich")
     assert bye.text == "You're welcome! Goodbye, see you soon!"
+
+
+def test_a_grounded_decline_and_an_executed_change_read_as_sentences():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        decline = s.send("Can you wash my car?")
+        s.send("pancakes with double syrup")
+        done = s.send("yes")
+    assert decline.text == "I'm sorry, but I can't do that. I don't know how to wash my car."
+    assert done.text == "Great, I will start on pancakes with maple syrup and berries with double maple syrup now."

@@ -77,7 +77,7 @@ root:
                 - type: say
                   name: decline grounded
                   category: infeasible
-                  text: "I'm sorry, but I can't do that. {{ decline_reason }}"
+                  text: "I'm sorry, but I can't do that. {{ decline_reason }}{% if decline_reason[-1:] not in '.!?' %}.{% endif %}"
                 - {type: await_user, name: wait after grounded decline}
             - type: sequence
               name: grounded ambiguous
@@ -231,7 +231,7 @@ subtrees:
           - type: say
             name: decline request
             category: infeasible
-            text: "I'm sorry, but I can't do that. {{ decline_reason }}"
+            text: "I'm sorry, but I can't do that. {{ decline_reason }}{% if decline_reason[-1:] not in '.!?' %}.{% endif %}"
           - {type: await_user, name: wait after decline}
       - type: sequence
         name: model names the edit

@@ -84,8 +84,8 @@ class Edit:
             parts.append("with added " + ", ".join(map(words, self.add)))
         for item, factor in self.scale.items():
             what = "everything" if item == ALL else words(item)
-            parts.append(f"{'double' if factor == 2 else f'x{factor:g}'} {what}")
+            parts.append(f"with {'double' if factor == 2 else f'{factor:g} times the'} {what}")
         for item, count in self.set.items():
-            parts.append(f"{count} {words(item)}")
+            parts.append(f"with {count} {words(item)}")
         parts += [f"and then {words(task)}" for task in self.then]
         return words(self.base_task) + (" " + ", ".join(parts) if parts else "")
