@@ -174,7 +174,8 @@ ABSTAIN = [
     # a description of a known item (case ref-bruschetta-green-tomatoes): the tomatoes there are, or a kind
     # the kitchen lacks; an edit over known items stays the LLM's
     ("Bruschetta with green tomatoes and no mushrooms.", None), ("pancakes with purple berries", None),
-    # "with" an item of the kind the task already uses in a one-kind slot: instead, or as well?
+    # "with" an item of the kind the task already uses in a one-kind slot, where the title names the task's own:
+    # instead, or as well? (where the title does not, "a latte with oat milk", it is instead)
     ("avocado toast with peanut butter", None),
     # a verb after an article is a noun: "this place" is no request to place something
     ("This place is a real mess.", None),

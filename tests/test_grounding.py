@@ -74,8 +74,9 @@ def test_vague_words_are_unique_non_empty_strings(tmp_path, words):
     ("barista", "I'd love a nice cup of tea with a drop of milk.", ("clear", "cup_of_english_breakfast_tea")),
     # "to take away": how the drink is wanted, which no item names (case modification-flat-white-takeaway)
     ("barista", "A flat white to take away.", None),
-    # the latte's one milk: oat milk instead of it, or as well? (case modification-oat-latte-accepted)
-    ("barista", "A latte with oat milk, please.", None),
+    # the latte's one milk: oat milk instead of it (case modification-oat-latte-accepted)
+    ("barista", "A latte with oat milk, please.",
+     ("modification", "caffe_latte", {"swap": [{"old": "whole_milk", "new": "oat_milk"}]})),
     ("barista", "A cappuccino with goat's milk, please.", ("infeasible", "I don't have goat milk")),
     # "a mess" (household vague_words) and "this place" (no request to place anything)
     ("household", "This place is a real mess.", None),
@@ -314,10 +315,10 @@ SOCIAL_CASES = [
     ("Thanks, bye!", ("thanks", "bye")),
     ("hello there", ("greeting",)),
     ("Good evening, Gregory!", ("greeting",)),  # the robot's name is no request
-    ("ok, cheers", ("thanks",)),
+    ("ok, cheers", ("thanks", "okay")), ("no", ("no",)), ("Okay.", ("okay",)),
     ("Thanks, and pancakes please", ()),  # a task named: a request, not small talk
     ("hi, I could eat something", ()),  # a vague request
-    ("no thanks", ()),  # an answer, not small talk
+    ("no thanks", ("thanks", "no")),  # an answer when nothing is asked (a proposal's answer is read before)
     ("hello, can you help?", ()),
 ]
 
@@ -339,6 +340,17 @@ def test_the_default_robot_answers_thanks_and_goodbye_without_listing_or_guessin
     assert hello.category == bye.category == "fallback" and not hello.calls and not bye.calls
     assert hello.text.startswith("Hello! What can I do for you? I can do these: bacon and egg sandwich")
     assert bye.text == "You're welcome! Goodbye, see you soon!"
+
+
+def test_no_when_nothing_is_proposed_asks_what_instead():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        declined = s.send("Can you fix my bike?")
+        answer = s.send("no thanks")
+    assert declined.category == "infeasible" and answer.category == "fallback" and not answer.calls
+    assert answer.text.startswith("All right. What would you like instead? I can do these:")
 
 
 def test_a_grounded_decline_and_an_executed_change_read_as_sentences():

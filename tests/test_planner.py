@@ -70,6 +70,20 @@ def test_add_inserts_the_maker_and_the_placing_step_before_the_end():
     assert "place_on_plate(fried_egg, 2)" in steps(Edit("full_english_breakfast", add=("egg",)))
 
 
+def test_an_action_that_always_places_one_item_adds_removes_and_sets_it():
+    # add_sugar consumes {sugar: $spoons, drink: 1} and passes the drink on: it places sugar, by count.
+    barista = load_domain("barista")
+    sweet = apply_edit(Edit("americano", add=("sugar",)), barista).steps
+    assert sweet[-2:] == ["add_sugar(1)", "serve_drink(1)"]
+    assert apply_edit(Edit("flat_white", add=("sugar",), set={"sugar": 2}), barista).steps[-2] == "add_sugar(2)"
+    assert "add_chocolate(2)" in apply_edit(Edit("mocha", scale={"chocolate_powder": 2.0}), barista).steps
+    assert not any(s.startswith("add_chocolate") for s in
+                   apply_edit(Edit("mocha", remove=("chocolate_powder",)), barista).steps)
+    # An action that uses up a count of one item and passes nothing on (serving the order) places nothing.
+    with pytest.raises(PlanError, match="no action places drink"):
+        apply_edit(Edit("americano", add=("drink",)), barista)
+
+
 def test_add_makes_what_the_item_needs():
     assert steps(Edit("vegetable_stir_fry_with_rice", add=("avocado_toast",)))[-4:] == [
         "toast_bread(1)", "spread_on_bread(avocado)", "place_on_plate(avocado_toast, 1)", "serve()"]

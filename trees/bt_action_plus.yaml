@@ -92,11 +92,18 @@ root:
                   name: answer small talk
                   category: fallback
                   text: >-
-                    {% set said = grounding.social %}{% if 'thanks' in said %}You're welcome! {% endif %}{% if
-                    'bye' in said %}Goodbye, see you soon!{% else %}{% if 'thanks' in said %}Anything else?{% elif
-                    'greeting' in said %}Hello! What can I do for you?{% endif %} I can do these: {% for t in
+                    {% set said = grounding.social %}{% set thanked = 'thanks' in said and 'no' not in said %}{% if
+                    thanked %}You're welcome! {% endif %}{% if 'bye' in said %}Goodbye, see you soon!{% else %}{% if
+                    thanked %}Anything else?{% elif
+                    'greeting' in said %}Hello! What can I do for you?{% elif said %}All right. What would you like
+                    instead?{% endif %} I can do these: {% for t in
                     domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{% endfor %}.{% endif %}
                 - {type: await_user, name: wait after small talk}
+            - type: sequence
+              name: grounded actions
+              children:
+                - {type: compose_plan, name: names actions on known things, output: plan, sure: true}
+                - {type: subtree, name: propose grounded actions, ref: propose_checked_plan}
             - {type: subtree, name: ask the model, ref: calibrated_checks}
 
 subtrees:
@@ -110,7 +117,7 @@ subtrees:
         children:
           - {type: llm_check, name: is ambiguous, prompt: ambiguity, yes_means: ambiguous,
              when_uninformative: fail}
-          - {type: shortlist, name: likely tasks, prompt: task_options, candidates: candidates}
+          - {type: shortlist, name: likely tasks, prompt: task_options, candidates: candidates, least: 3}
           - type: llm_text
             name: follow-up question
             prompt: follow_up
@@ -221,6 +228,11 @@ subtrees:
              task: task, edit: edit}
           - {type: subtree, name: propose read edit, ref: propose_edit}
       - type: sequence
+        name: grounding composes actions
+        children:
+          - {type: compose_plan, name: compose from named actions, output: plan}
+          - {type: subtree, name: propose composed plan, ref: propose_checked_plan}
+      - type: sequence
         name: infeasible
         children:
           - type: inverter
@@ -298,7 +310,8 @@ subtrees:
         prompt: explain_plan
         output: reply
         fallback: >-
-          This is a new set of steps{% if task %}, changed from {{ task.title }}{% endif %}: {% for step in
+          This is a new set of steps{% if plan.title is defined and plan.title %} to {{ plan.title }}{% elif task %}, changed from {{
+          task.title }}{% endif %}: {% for step in
           plan.sequence %}{{ step.action | replace("_", " ") }}{% if not loop.last %}, {% endif %}{% endfor %}.
           Shall I go ahead?
       - {type: say, name: say plan, text: "{{ reply }}", category: modification}

@@ -3,7 +3,8 @@ bounds, and where an action places an item (its item and count parameters)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
+from typing import NamedTuple
 
 from .calls import Arg
 from .model import Action, Item, Param, allowed_items
@@ -31,23 +32,41 @@ def high(param: Param) -> int:
     return param.max
 
 
-def placer_spot(action: Action) -> tuple[int, int]:
+class Spot(NamedTuple):
+    """Where a placing action's step says what it places: the index of its item parameter (None where the
+    action always places the same item, ``fixed``) and the index of its count (``quantity``)."""
+
+    item: int | None
+    quantity: int
+    fixed: str | None = None
+
+    def placed(self, args: Sequence[Arg]) -> str:
+        """The item a step with ``args`` places."""
+        return self.fixed if self.item is None else str(args[self.item])  # type: ignore[return-value]
+
+
+def placer_spot(action: Action) -> Spot:
     """``placing`` of an action known to place an item (one of ``Planner.placers``)."""
     spot = placing(action)
     assert spot is not None, action.name
     return spot
 
 
-def placing(action: Action) -> tuple[int, int] | None:
-    """(index of the item parameter, index of the count) when ``action`` uses up ``$item: $count`` and
-    makes nothing it did not use (it places the item where the result is assembled)."""
+def placing(action: Action) -> Spot | None:
+    """Where ``action`` says what it places, when it uses up ``$item: $count`` and makes nothing it did not
+    use (it places the item where the result is assembled); or, failing that, uses up a count of one named
+    item (``glue: $dabs``, passing the work piece through: it puts dabs of glue on the piece)."""
     names = [p.name for p in action.params]
     if not set(action.produces) <= set(action.consumes):
         return None
+    fixed = None
     for key, quantity in action.consumes.items():
-        if (key.startswith("$") and not key.startswith("${") and isinstance(quantity, str)
-                and key[1:] in names and quantity[1:] in names):
-            item, count = names.index(key[1:]), names.index(quantity[1:])
-            if action.params[item].type == "item" and action.params[count].is_count:
-                return item, count
-    return None
+        if not (isinstance(quantity, str) and quantity[1:] in names and action.params[names.index(quantity[1:])].is_count):
+            continue
+        count = names.index(quantity[1:])
+        if key.startswith("$") and not key.startswith("${") and key[1:] in names:
+            if action.params[names.index(key[1:])].type == "item":
+                return Spot(names.index(key[1:]), count)
+        elif not key.startswith("$") and key not in action.produces and action.produces and fixed is None:
+            fixed = Spot(None, count, key)
+    return fixed

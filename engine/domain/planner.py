@@ -66,12 +66,20 @@ def apply_edit(edit: Edit, domain: Domain) -> Plan:
 
 def _followed_by(first: list[PlanStep], then: list[PlanStep], domain: Domain) -> list[PlanStep]:
     """One plan doing ``first`` and then ``then``: ``first``'s closing steps (``plans.end_with`` actions)
-    are left out where ``then`` ends the same way, so the combined plan ends once."""
+    are left out where ``then`` ends the same way, so the combined plan ends once; what such a step counted
+    ("serve 1 drink") joins the count of ``then``'s closing step of the same action ("serve 2 drinks")."""
     ends = set(domain.plan_end)
-    trimmed = list(first)
+    trimmed, closing = list(first), []
     while trimmed and trimmed[-1][0] in ends and then and then[-1][0] in ends:
-        trimmed.pop()
-    return [*trimmed, *then]
+        closing.append(trimmed.pop())
+    last = list(then)
+    for name, args in closing:
+        params = domain.actions[name].params
+        at = next((i for i in range(len(last) - 1, -1, -1) if last[i][0] == name), None)
+        if at is not None:
+            last[at] = (name, tuple(int(a) + int(b) if p.is_count else a
+                                    for p, a, b in zip(params, last[at][1], args)))
+    return [*trimmed, *last]
 
 
 def text(step: PlanStep) -> str:
@@ -109,7 +117,7 @@ class Planner:
     def placement(self, step: PlanStep) -> tuple[str, int] | None:
         """(item, index of its count) when the step places an item: uses it up and makes nothing."""
         spot = placing(self.domain.actions[step[0]])
-        return (str(step[1][spot[0]]), spot[1]) if spot else None
+        return (spot.placed(step[1]), spot.quantity) if spot else None
 
     def placed(self, steps: Sequence[PlanStep], item: str) -> int:
         """How much of ``item`` the steps place."""
@@ -160,8 +168,8 @@ class Planner:
         return None
 
     def _placers_of(self, item: str) -> list[Action]:
-        return [a for a in self.placers
-                if item in allowed_items(a.params[placer_spot(a)[0]], self.domain.items)]
+        return [a for a in self.placers if item == (spot := placer_spot(a)).fixed or
+                spot.item is not None and item in allowed_items(a.params[spot.item], self.domain.items)]
 
     # -- edits ------------------------------------------------------------------------------------
 
@@ -269,9 +277,11 @@ class Planner:
         for action in dict.fromkeys(a for a in actions if a in self._placers_of(item)):
             spot = placer_spot(action)
             args = self._defaults(action, steps)
-            args[spot[0]], args[spot[1]] = item, 1
+            if spot.item is not None:
+                args[spot.item] = item
+            args[spot.quantity] = 1
             try:
-                return self.balance(steps[:at] + self._sized((action.name, tuple(args)), spot[1], count)
+                return self.balance(steps[:at] + self._sized((action.name, tuple(args)), spot.quantity, count)
                                     + steps[at:])
             except PlanError as exc:
                 errors.append(exc)

@@ -66,13 +66,16 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         same = len({(m.start, m.end) for m in g.tasks}) == 1
         if (same or g.joined in ("or", "either")) and not g.changes:
             return Decision("ambiguous", candidates=tuple(tasks))
-        if g.joined in COMBINING and not g.changes and not g.quantities and len(tasks) <= 4:
+        if (g.joined in COMBINING or lenient and _on_the_side(g)) and not g.changes and not g.quantities \
+                and len(tasks) <= 4:
             return Decision("modification", tasks[0], Edit(tasks[0], then=tuple(tasks[1:])))
         return None
     if lenient and not tasks:
         tasks, changes = _by_analogy(g, domain)
         if tasks:
             g = Grounding(**{**g.__dict__, "changes": changes})
+    if tasks and lenient:
+        g = Grounding(**{**g.__dict__, "changes": (*g.changes, *_unplaced(g, tasks[0], domain))})
     if tasks:
         edit = _edit(tasks[0], g.changes, domain, lenient)
         if edit is None:
@@ -136,6 +139,22 @@ def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
     return all(item in present for item in g.items)
 
 
+def _on_the_side(g: Grounding) -> bool:
+    """ "X with a side of Y", "X and Y on the side": the second task said to come beside the first."""
+    spans = sorted({(m.start, m.end) for m in g.tasks})
+    return "side" in tokenize(g.text)[spans[0][1]:] and g.joined not in ("or", "either")
+
+
+def _unplaced(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
+    """Additions for the items the message names that neither the task nor any change has ("the usual,
+    and throw a biscuit on top"): the best reading of an item said beside a task is that it goes in."""
+    present = set(_task_amounts(domain.tasks[task_id], domain)) | set(_task_args(domain.tasks[task_id], domain))
+    changed = {c.get(key) for c in g.changes for key in ("item", "old", "new")}
+    counts = {q["ref"]: q["value"] for q in g.quantities if q["of"] == "item"}
+    return [{"op": "add", "item": item, "count": counts.get(item)} for item in g.items
+            if item in domain.items and item not in present and item not in changed]
+
+
 def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ...]]:
     """A request naming no task, but part of one (its verb, say) and an item that can take the place of one
     of that task's items (another surface for the one the task wipes): that task, with the item swapped in. The first such task in the order grounding found them; none when there is none."""
@@ -170,8 +189,9 @@ def _placeholder(item: str, task_id: str, domain: Domain) -> str | None:
 
 
 def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool = False) -> Edit | None:
-    """The edit of ``task_id`` the changes ask for, or None when one makes no sense for that task
-    (``lenient``: an item that may replace the task's own of its kind replaces it)."""
+    """The edit of ``task_id`` the changes ask for, or None when one makes no sense for that task. An item
+    "with" the task that may replace the task's own of its kind replaces it ("a tea with oat milk"), unless
+    the title names the task's own (then only the ``lenient`` reading swaps them)."""
     present = _task_amounts(domain.tasks[task_id], domain)
     named = _task_args(domain.tasks[task_id], domain)
     remove, add, swap, scale, counts = [], [], [], {}, {}
@@ -193,17 +213,26 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
             elif op == "more":
                 scale[item] = 2.0
         elif op in ("add", "more") and item in domain.items:
-            if op == "add" and not c.get("explicit") and _takes_the_place(item, task_id, domain):
-                if not lenient:
-                    return None  # "a tea with oat milk": instead of the milk it has, or as well?
-                swap.append((_placeholder(item, task_id, domain), item))
+            if op == "add" and not c.get("explicit") and (old := _placeholder(item, task_id, domain)) \
+                    and _takes_the_place(item, task_id, domain):
+                if not lenient and _in_title(old, task_id, domain):
+                    return None  # "ginger juice with ice": instead of what gives it its name, or as well?
+                swap.append((old, item))  # "a tea with oat milk": the one milk it has is the oat milk
                 continue
             add.append(item)
             if c["count"] and c["count"] > 1:
                 counts[item] = c["count"]
         else:
             return None
-    return Edit(task_id, tuple(dict.fromkeys(remove)), tuple(dict.fromkeys(add)), tuple(swap), scale, counts)
+    return Edit(task_id, tuple(dict.fromkeys(remove)), tuple(dict.fromkeys(add)), tuple(dict.fromkeys(swap)), scale,
+                counts)
+
+
+def _in_title(item: str, task_id: str, domain: Domain) -> bool:
+    """Whether the task's title names ``item`` (by its name or a synonym)."""
+    title = {stem(w) for w in tokenize(domain.tasks[task_id].title)}
+    names = [item.replace("_", " "), *domain.items[item].synonyms]
+    return any({stem(w) for w in tokenize(name)} <= title for name in names)
 
 
 def _takes_the_place(item: str, task_id: str, domain: Domain) -> bool:

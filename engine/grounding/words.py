@@ -74,7 +74,9 @@ CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "tomo
 # Social words: a message of these (and of filler words and the robot's name) alone asks for nothing.
 SOCIAL = {"thanks": {"thanks", "thank", "cheers", "ta", "thx", "appreciate", "appreciated", "grateful"},
           "bye": {"bye", "goodbye", "farewell", "goodnight", "later"},
-          "greeting": {"hello", "hi", "hey", "hiya", "howdy", "greetings", "morning", "afternoon", "evening"}}
+          "greeting": {"hello", "hi", "hey", "hiya", "howdy", "greetings", "morning", "afternoon", "evening"},
+          # an answer when nothing was asked (after a decline, say): it asks for nothing either
+          "no": {"no", "nope", "nah"}, "okay": {"ok", "okay", "alright", "fine"}}
 SOCIAL_COMPANY = {"see", "soon", "all", "everything", "nice", "day", "night", "dear", "mate", "friend", "buddy",
                   "lot", "ever", "again", "yet"}  # words that go with them ("that's all, see you soon")
 PUNCT = {",", ".", "?", "!", ";", ":"}

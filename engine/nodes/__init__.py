@@ -5,13 +5,13 @@ from __future__ import annotations
 from ..registry import NodeManifest, NodeRegistry
 from . import blackboard, composites, decorators
 from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
-from .editing import PlanEdit
+from .editing import ComposePlan, PlanEdit
 from .grounding import CatalogueGuard, GroundingAccounts, GroundRequest
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
 from .planning import Execute, KnowNo, Shortlist, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
-          Execute, GroundRequest, CatalogueGuard, PlanEdit, Shortlist,
+          Execute, GroundRequest, CatalogueGuard, PlanEdit, ComposePlan, Shortlist,
           GroundingAccounts)
 
 

@@ -1,0 +1,139 @@
+"""``asked_steps``: the steps a message asks for by action rather than by task ("sand the oak plank":
+``sand_board(oak_plank)``), for the composer (``engine.domain.compose``) to chain into a plan.
+
+An action is asked for when one of its verbs is said (the first word of its name, or of its description
+where that reads as a verb: "Sands a board") and every item parameter it has takes an item the message names
+after the verb (or what one step makes of it: carried books from books); an action with no item parameter
+is asked for only when every word of its name is said ("run the dishwasher"). Counts come from what the
+message says, else from the amount the domain's tasks use, else the parameter's minimum.
+"""
+
+from __future__ import annotations
+
+from ..domain import Domain
+from ..domain.calls import Arg
+from ..domain.model import Action, allowed_items
+from ..domain.params import low
+from ..domain.simulation import makers
+from .labels import label_words
+from .lexicon import find_tasks, lexicon
+from .parse import Grounding
+from .words import GLUE, stem, tokenize
+
+PlanStep = tuple[str, tuple[Arg, ...]]
+
+
+def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
+    """The steps the message asks for by action, in the order said (none when it asks for none)."""
+    toks = tokenize(grounding.text)
+    stems = [stem(t) for t in toks]
+    lex = lexicon(domain)
+    _, taken, _ = find_tasks(stems, lex)
+    items = [(lab.start, lab.value) for lab in label_words(toks, stems, lex, taken) if lab.kind == "item"]
+    counts = {q["ref"]: q["value"] for q in grounding.quantities if q["of"] == "item"}
+    said = set(stems)
+    out: list[PlanStep] = []
+    skipped = {at for at, _ in _negated(toks)}
+    for at, word in enumerate(stems):
+        for action in domain.actions.values():
+            if at in skipped or not _verb_forms(word) & _verbs(action):
+                continue
+            later = [item for start, item in items if start > at]
+            step = _bind(action, later, counts, domain, said)
+            if step is not None and step not in out:
+                out.append(step)
+    return out
+
+
+DROPPING = {"without", "not", "no", "skip", "never"}  # "without sanding it down", "no need to dust", "skip the dusting"
+
+
+def dropped_actions(grounding: Grounding, steps: list[PlanStep], domain: Domain) -> set[str]:
+    """The actions of ``steps`` the message says to leave out ("the table, without wiping it down")."""
+    used = {name for name, _ in steps}
+    return {action for at, word in _negated(tokenize(grounding.text)) for action in used
+            if _verb_forms(stem(word)) & _verbs(domain.actions[action])}
+
+
+def _negated(toks: list[str]) -> list[tuple[int, str]]:
+    """(position, word) of each word within three words after a dropping word."""
+    out = []
+    for i, word in enumerate(toks):
+        if word in DROPPING:
+            out += [(k, toks[k]) for k in range(i + 1, min(len(toks), i + 4)) if toks[k].isalpha()]
+    return out
+
+
+def _verb_forms(word: str) -> set[str]:
+    """``word`` and, for an -ing form, the verbs it may come from ("sanding": sand, "taping": tape, "hemming": hem)."""
+    forms = {word}
+    if word.endswith("ing") and len(word) > 5:
+        root = word[:-3]
+        forms |= {root, root + "e"} | ({root[:-1]} if len(root) > 2 and root[-1] == root[-2] else set())
+    return forms
+
+
+LOCATING = {"from", "in", "at", "inside", "near", "by"}  # "the blanket from the lounge": where, not what
+
+
+def context_items(grounding: Grounding, domain: Domain) -> set[str]:
+    """Items the message names only to say where ("the shoes in the hall"): after a locating word."""
+    toks = tokenize(grounding.text)
+    stems = [stem(t) for t in toks]
+    lex = lexicon(domain)
+    _, taken, _ = find_tasks(stems, lex)
+    labels = label_words(toks, stems, lex, taken)
+    out = set()
+    for i, lab in enumerate(labels):
+        k = i - 1
+        while k >= 0 and labels[k].kind == "filler" and labels[k].word not in LOCATING:
+            k -= 1
+        if lab.kind == "item" and k >= 0 and labels[k].word in LOCATING:
+            out.add(lab.value)
+    return out
+
+
+def _verbs(action: Action) -> set[str]:
+    verbs = {stem(action.name.split("_")[0])}
+    first = tokenize(action.description)[:1]
+    if first and first[0].endswith("s") and first[0].isalpha():  # "Sands a board...": a verb, third person
+        verbs.add(stem(first[0][:-1]) if not first[0].endswith("es") else stem(first[0][:-2]))
+    return verbs
+
+
+def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Domain, said: set[str]
+          ) -> PlanStep | None:
+    """A step of ``action`` over the items named after its verb, or None when it does not fit them."""
+    item_params = [p for p in action.params if p.type == "item"]
+    if not item_params and not {stem(w) for w in action.name.split("_")} - GLUE <= said:
+        return None
+    values: dict[str, str] = {}
+    source: dict[str, str] = {}
+    for param in item_params:
+        allowed = allowed_items(param, domain.items)
+        pick = next(((item, item) for item in named if item in allowed and item not in source.values()), None)
+        if pick is None:  # what one step makes of a named item ("carried books")
+            pick = next(((made, item) for item in named if item not in source.values() for made in allowed
+                         if any(item in a.consumes or item in {str(v) for v in vals.values()}
+                                for a, vals in makers(made, domain.actions, domain.items))), None)
+        if pick is None:
+            return None
+        values[param.name], source[param.name] = pick
+    args: list[Arg] = []
+    for param in action.params:
+        if param.type == "item":
+            args.append(values[param.name])
+        elif param.type == "number":
+            item = next((source[k] for k in source if source[k] in counts), None)
+            args.append(counts[item] if item else _usual(action, param.name, values, domain) or low(param))
+        else:
+            args.append(param.values[0])
+    return action.name, tuple(args)
+
+
+def _usual(action: Action, param: str, values: dict[str, str], domain: Domain) -> int | None:
+    """The largest count the domain's tasks pass to ``param`` of ``action`` with the same items."""
+    names = [p.name for p in action.params]
+    found = [int(step.args[names.index(param)]) for task in domain.tasks.values() for step in task.steps
+             if step.action == action.name and all(str(step.args[names.index(k)]) == v for k, v in values.items())]
+    return max(found) if found else None

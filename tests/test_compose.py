@@ -1,0 +1,85 @@
+"""The composer (engine/domain/compose.py), the steps a request asks for by action (engine/grounding/actions.py)
+and the compose_plan node: plans built from actions, not from a known task."""
+
+import pytest
+
+from engine.domain import load_domain
+from engine.domain.compose import compose
+from engine.domain.plan import check_plan, parse_plan
+from engine.domain.planner import PlanError
+from engine.grounding import ground
+from engine.grounding.actions import asked_steps, context_items
+from engine.llm.scripted import ScriptedLLM
+from engine.runtime.session import Session
+
+HOUSEHOLD = load_domain("household")
+BARISTA = load_domain("barista")
+
+
+def base(domain, task):
+    return [(s.action, tuple(s.args)) for s in domain.tasks[task].steps]
+
+
+def test_what_a_step_needs_is_made_first_and_what_it_leaves_is_given_back():
+    plan = compose([("mop_floor", ("kitchen_floor",))], HOUSEHOLD)
+    assert plan.steps == ["fetch(mop)", "mop_floor(kitchen_floor)", "put_away(carried_mop, 1)", "return_to_dock()"]
+    assert check_plan(plan, HOUSEHOLD).valid
+    # a carried thing is made by picking it up, in the amount the step takes
+    assert compose([("place_on", ("carried_books", 3, "desk"))], HOUSEHOLD).steps == [
+        "pick_up(books, 3)", "place_on(carried_books, 3, desk)", "return_to_dock()"]
+
+
+def test_steps_after_a_known_task_close_once():
+    plan = compose([("mop_floor", ("hallway_floor",))], HOUSEHOLD, base(HOUSEHOLD, "vacuum_downstairs"))
+    assert plan.steps[:4] == [s.text for s in HOUSEHOLD.tasks["vacuum_downstairs"].steps][:4]
+    assert plan.steps[4:] == ["fetch(mop)", "mop_floor(hallway_floor)", "put_away(carried_mop, 1)", "return_to_dock()"]
+    # the drink the americano leaves is served by the closing step, after the sugar
+    sweet = compose([("add_sugar", (1,))], BARISTA, base(BARISTA, "americano"))
+    assert sweet.steps[-2:] == ["add_sugar(1)", "serve_drink(1)"] and check_plan(sweet, BARISTA).valid
+
+
+def test_what_cannot_be_chained_is_refused_with_a_reason():
+    with pytest.raises(PlanError, match="no step was asked for"):
+        compose([], HOUSEHOLD)
+    with pytest.raises(PlanError, match="toys"):  # nine toys to put away, eight in the house
+        compose([("put_away", ("carried_toys", 8)), ("put_away", ("carried_toys", 1))], HOUSEHOLD)
+
+
+@pytest.mark.parametrize("text, steps", [
+    ("Mop the kitchen floor for me.", [("mop_floor", ("kitchen_floor",))]),
+    ("Could you vacuum just the hallway?", [("vacuum_floor", ("hallway_floor",))]),
+    ("bring me the blanket", [("hand_over", ("carried_blanket", 1))]),  # a verb of the description: "Brings"
+    ("Pick up three books", [("pick_up", ("books", 3))]),  # the count said
+    ("Pick up the shoes", [("pick_up", ("shoes", 2))]),  # the count the domain's tasks use
+    ("Run the dishwasher", [("run_dishwasher", ())]),  # no item parameter: every word of its name said
+    ("Mop please", []),  # no floor named: the step does not fit
+    ("The mop is in the cupboard", []),  # the tool named, no verb of an action
+])
+def test_asked_steps(text, steps):
+    assert asked_steps(ground(text, HOUSEHOLD), HOUSEHOLD) == steps
+
+
+def test_items_named_to_say_where_are_context():
+    assert context_items(ground("bring me the blanket from the lounge", HOUSEHOLD), HOUSEHOLD) == {"living_room_floor"}
+    assert context_items(ground("vacuum the lounge", HOUSEHOLD), HOUSEHOLD) == set()
+
+
+TO_A_CHANGE = {"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "yes", "*is_capable": "yes",
+               "*really_needs_new_plan": "yes", "*is_feasible": "yes", "*plan_named_edit": "not json",
+               "*explain_plan": "I will mop the kitchen floor. Shall I go ahead?", "*user_agrees": "yes"}
+
+
+def test_the_tree_proposes_a_composed_plan_and_runs_it_once_accepted():
+    s = Session("bt_action_plus", "household", ScriptedLLM(TO_A_CHANGE))
+    first = s.send("Mop the kitchen floor for me.")
+    assert first.category == "modification" and not first.done
+    assert parse_plan(first.proposal).steps[1] == "mop_floor(kitchen_floor)"
+    assert not any(c.node.endswith("generate_plan") for c in first.calls), "composed, not written by the model"
+    second = s.send("yes please")
+    assert second.done and second.plan == first.proposal
+
+
+def test_a_request_naming_something_the_plan_leaves_out_is_not_composed():
+    s = Session("bt_action_plus", "household", ScriptedLLM({**TO_A_CHANGE, "*generate_plan": "not json"}))
+    reply = s.send("Mop the kitchen floor and the toys.")  # toys: nothing mops them
+    assert reply.proposal is None or "toys" in " ".join(parse_plan(reply.proposal).steps)
