@@ -281,7 +281,7 @@ JUICE_CASES = [
     ("do you like football?", None), ("is it going to be sunny?", None),
     ("orange juice with green apples", None), ("an orange juice to take away", None),
     ("orange juice with a handful of ice", ("modification", "orange_juice", {"add": ["ice"]})),
-    ("orange juice with two handfuls of ice", None),
+    ("orange juice with two handfuls of ice", ("modification", "orange_juice", {"add": ["ice"], "set": {"ice": 2}})),
     ("carrot and ginger juice with ice", None),  # ice instead of the ginger (one extra slot), or as well?
     ("carrot and ginger juice plus ice", ("modification", "carrot_and_ginger_juice", {"add": ["ice"]})),
     ("the press is a real mess", None),

@@ -83,3 +83,40 @@ def test_a_request_naming_something_the_plan_leaves_out_is_not_composed():
     s = Session("bt_action_plus", "household", ScriptedLLM({**TO_A_CHANGE, "*generate_plan": "not json"}))
     reply = s.send("Mop the kitchen floor and the toys.")  # toys: nothing mops them
     assert reply.proposal is None or "toys" in " ".join(parse_plan(reply.proposal).steps)
+
+
+def test_scaling_a_task_fetches_its_one_tool_once():
+    from engine.domain.edit import ALL, Edit
+    from engine.domain.planner import apply_edit
+
+    steps = apply_edit(Edit("wipe_the_kitchen_counters", scale={ALL: 2.0}), HOUSEHOLD).steps
+    assert steps.count("fetch(cleaning_caddy)") == 1 and steps.count("put_away(carried_cleaning_caddy, 1)") == 1
+    assert sum(int(s.split(", ")[1].rstrip(")")) for s in steps if s.startswith("wipe_surface")) == 4
+
+
+@pytest.mark.parametrize("domain, text, why", [
+    ("household", "Wipe the kitchen counters ten times over.", "20 cleaning wipes is more than the 8"),
+    ("barista", "Hot chocolate with six spoons of chocolate.", "6 chocolate is more than the 4"),  # a measure word
+])
+def test_a_change_beyond_the_limits_is_declined_with_why_and_no_call(domain, text, why):
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", domain, NoLLM(), calibration=None) as s:
+        reply = s.send(text)
+    assert reply.category == "infeasible" and not reply.calls and why in reply.text
+
+
+def test_just_one_action_of_a_known_task_is_proposed_not_run():
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        reply = s.send("Could you just mop the living room floor? It was vacuumed yesterday.")
+    assert not reply.done and reply.category == "modification"
+    steps = parse_plan(reply.proposal).steps
+    assert "mop_floor()" in steps and "vacuum_floor()" not in steps and steps[-1] == "report_completion()"
+
+
+def test_the_closing_step_is_the_one_of_the_tasks_that_use_the_asked_actions():
+    kitchen = load_domain("kitchen")
+    assert compose([("mop_floor", ())], kitchen).steps == [
+        "retrieve_cleaning_supplies()", "mop_floor()", "return_supplies()", "report_completion()"]

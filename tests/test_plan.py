@@ -146,7 +146,7 @@ def test_no_plan_holds_more_of_an_item_than_grounding_and_the_planner_allow():
     assert problems("fry_eggs(5)", "place_on_plate(fried_egg, 5)", "fry_eggs(5)", "place_on_plate(fried_egg, 5)",
                     "serve()") == [], "ten in all, never more than ten at once"
     assert decide(ground("12 fried eggs", KITCHEN), KITCHEN).category == "infeasible"
-    with pytest.raises(PlanError, match="12 fried_egg is more than the 10"):
+    with pytest.raises(PlanError, match="12 fried egg is more than the 10"):
         apply_edit(Edit("bacon_and_egg_sandwich", set={"fried_egg": 12}), KITCHEN)
 
 

@@ -142,9 +142,9 @@ def test_the_title_says_what_changed():
     (Edit("pancakes_with_maple_syrup_and_berries", add=("jelly",)), "no action places jelly"),
     (Edit("full_english_breakfast", scale={ALL: 5}), "this would need 10 sausages and there are only 8 in stock"),
     (Edit("pancakes_with_maple_syrup_and_berries", scale={"maple_syrup": 7}),
-     "this would need 7 maple_syrup and there are only 6 in stock; ask for less"),
+     "this would need 7 maple syrup and there are only 6 in stock; ask for less"),
     (Edit("full_english_breakfast", set={"fried_egg": 11}),
-     "11 fried_egg is more than the 10 of one thing a plan may hold"),
+     "11 fried egg is more than the 10 of one thing a plan may hold"),
     (Edit("pancakes", remove=("berries",)), "unknown task 'pancakes'"),
     (Edit("pancakes_with_maple_syrup_and_berries", remove=("berry",)), "unknown item 'berry'"),
 ])

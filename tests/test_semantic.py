@@ -105,6 +105,16 @@ def test_a_rejection_drops_the_proposal():
     assert not reply.done and reply.plan is None and "won't" in reply.text
 
 
+@pytest.mark.parametrize("text", ["Hmm, I'm not so sure about that...", "maybe", "I guess so?"])
+def test_a_hesitant_answer_never_runs_the_proposal(text):
+    with session() as s:
+        s.send("Hi Gregory, could I get pancakes with extra syrup please?")
+        reply = s.send(text)
+    assert not reply.done and reply.plan is None
+    agrees = [n for n in reply.notes if n["node"].endswith("user_agrees")]
+    assert agrees and agrees[0]["scorer"] == "intent" and agrees[0]["p_yes"] == 0.0
+
+
 def test_a_vague_request_offers_a_few_tasks_by_name():
     with session() as s:
         reply = s.send("I am hungry, can I have something to eat?")

@@ -228,6 +228,16 @@ subtrees:
              task: task, edit: edit}
           - {type: subtree, name: propose read edit, ref: propose_edit}
       - type: sequence
+        name: read edit is beyond the limits
+        children:
+          - {type: catalogue_guard, name: best reading is beyond the limits, decides: infeasible, reading: limits,
+             reason: decline_reason}
+          - type: say
+            name: decline read edit
+            category: infeasible
+            text: "I'm sorry, but I can't do that. {{ decline_reason }}{% if decline_reason[-1:] not in '.!?' %}.{% endif %}"
+          - {type: await_user, name: wait after declining read edit}
+      - type: sequence
         name: grounding composes actions
         children:
           - {type: compose_plan, name: compose from named actions, output: plan}

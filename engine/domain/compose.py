@@ -27,17 +27,31 @@ def compose(wanted: Sequence[PlanStep], domain: Domain, base: Sequence[PlanStep]
         raise PlanError("no step was asked for")
     needed = {i for s in base if s[0] in drop for i in domain.actions[s[0]].bind(s[1])[0]}
     steps = _settle(_without_helpers(kept, needed, domain) + list(wanted), domain)
-    for name in domain.plan_end:
-        if not any(s[0] == name for s in steps[-len(domain.plan_end):]):
-            steps.append((name, tuple(arg_choices(p, domain.items)[0] for p in domain.actions[name].params)))
+    close = _closing(base, wanted, domain)
+    if close and not (steps and steps[-1][0] in ends):
+        steps.append((close, tuple(arg_choices(p, domain.items)[0] for p in domain.actions[close].params)))
     steps = _settle(steps, domain)
     if len(steps) > domain.limits.max_steps:
-        raise PlanError(f"that takes {len(steps)} steps, more than the {domain.limits.max_steps} one plan may have")
+        raise PlanError(f"that takes {len(steps)} steps, more than the {domain.limits.max_steps} one plan may have",
+                        limit=True)
     plan = Plan([text(s) for s in steps], title)
     report = check_plan(plan, domain)
     if not report.valid:
         raise PlanError("; ".join(report.messages()))
     return plan
+
+
+def _closing(base: Sequence[PlanStep], wanted: Sequence[PlanStep], domain: Domain) -> str | None:
+    """The closing action (one of ``plans.end_with``): the base task's, else the one closing most of the known
+    tasks that use the asked actions (a repair ends by handing the bike back, a check by a report), else the first."""
+    if not domain.plan_end:
+        return None
+    if base and base[-1][0] in domain.plan_end:
+        return base[-1][0]
+    asked = {name for name, _ in wanted}
+    votes = [task.steps[-1].action for task in domain.tasks.values()
+             if task.steps and asked & {s.action for s in task.steps} and task.steps[-1].action in domain.plan_end]
+    return max(domain.plan_end, key=votes.count)
 
 
 def _without_helpers(steps: list[PlanStep], needed: set[str], domain: Domain) -> list[PlanStep]:

@@ -33,7 +33,12 @@ PlanStep = tuple[str, tuple[Arg, ...]]
 
 
 class PlanError(EngineError):
-    """An edit that cannot be applied to its task, with what to do instead."""
+    """An edit that cannot be applied to its task, with what to do instead; ``limit``: because it asks for
+    more than the domain's limits or stock allow (so the request itself cannot be done)."""
+
+    def __init__(self, message: str, limit: bool = False):
+        super().__init__(message)
+        self.limit = limit
 
 
 def apply_edit(edit: Edit, domain: Domain) -> Plan:
@@ -327,21 +332,30 @@ class Planner:
     def scale_all(self, steps: list[PlanStep], factor: float) -> list[PlanStep]:
         """The steps with every quantity multiplied by ``factor``, rebalanced; PlanError when nothing changes."""
         out: list[PlanStep] = []
+        tools = {i for s in steps if self._takes_a_one_off(s) for i, v in self.net(s).items() if v > 0}
         for name, args in steps:
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.is_count]  # a measure (unit:) is never scaled
-            if numbers:
+            if any(self.net((name, args)).get(tool, 0) < 0 for tool in tools):
+                out.append((name, args))  # the one tool there is, given back once
+            elif numbers:
                 scaled = tuple(max(low(params[i]), round_count(float(a) * factor)) if i in numbers else a
                                for i, a in enumerate(args))
                 out += self._sized((name, scaled), numbers[0], int(scaled[numbers[0]]))
-            elif any(v > 0 for v in self.net((name, args)).values()):
-                out += [(name, args)] * round_count(factor)
+            elif any(v > 0 for v in self.net((name, args)).values()) and not self._takes_a_one_off((name, args)):
+                out += [(name, args)] * round_count(factor)  # a tool fetched once is fetched once
             else:
                 out.append((name, args))
         result = self.balance(out)
         if result == steps:
             raise PlanError(f"{self.task.title} has no quantity to scale")
         return result
+
+    def _takes_a_one_off(self, step: PlanStep) -> bool:
+        """Whether the step takes the whole stock of something nothing makes (the one tool there is)."""
+        items = self.domain.items
+        return any(i in items and items[i].stock == amount and not makers(i, self.domain.actions, items)
+                   for i, amount in self.effects(step)[0].items())
 
     def _fixed(self, item: str) -> PlanError:
         return PlanError(f"{self.task.title} always uses the same amount of {item}; change something else")
@@ -351,7 +365,8 @@ class Planner:
         domain = self.domain
         for item, amount, limit, _ in over_limits(self.simulate(steps), domain.items, domain.actions,
                                                   domain.limits.max_quantity):
-            raise PlanError(f"{amount} {item} is more than the {limit} of one thing a plan may hold; ask for fewer")
+            raise PlanError(f"{amount} {item.replace('_', ' ')} is more than the {limit} of one thing a plan may "
+                            "hold; ask for fewer", limit=True)
 
     # -- quantities --------------------------------------------------------------------------------
 
@@ -411,8 +426,8 @@ class Planner:
         if not spec.stock:
             raise PlanError(f"{text(steps[index])} needs {item}, which nothing before it makes")
         total = sum(self.effects(s)[0].get(item, 0) for s in steps)
-        raise PlanError(f"this would need {total} {item} and there {'is' if spec.stock == 1 else 'are'} only "
-                        f"{spec.stock} in stock; ask for less")
+        raise PlanError(f"this would need {total} {item.replace('_', ' ')} and there "
+                        f"{'is' if spec.stock == 1 else 'are'} only {spec.stock} in stock; ask for less", limit=True)
 
     def _maker(self, item: str) -> PlanStep | None:
         """A step making one (or the least) of ``item``, with every item argument fixed."""

@@ -36,7 +36,7 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     skipped = {at for at, _ in _negated(toks)}
     for at, word in enumerate(stems):
         for action in domain.actions.values():
-            if at in skipped or not _verb_forms(word) & _verbs(action):
+            if at in skipped or not verb_forms(word) & verbs_of(action):
                 continue
             later = [item for start, item in items if start > at]
             step = _bind(action, later, counts, domain, said)
@@ -52,7 +52,7 @@ def dropped_actions(grounding: Grounding, steps: list[PlanStep], domain: Domain)
     """The actions of ``steps`` the message says to leave out ("the table, without wiping it down")."""
     used = {name for name, _ in steps}
     return {action for at, word in _negated(tokenize(grounding.text)) for action in used
-            if _verb_forms(stem(word)) & _verbs(domain.actions[action])}
+            if verb_forms(stem(word)) & verbs_of(domain.actions[action])}
 
 
 def _negated(toks: list[str]) -> list[tuple[int, str]]:
@@ -64,12 +64,13 @@ def _negated(toks: list[str]) -> list[tuple[int, str]]:
     return out
 
 
-def _verb_forms(word: str) -> set[str]:
-    """``word`` and, for an -ing form, the verbs it may come from ("sanding": sand, "taping": tape, "hemming": hem)."""
+def verb_forms(word: str) -> set[str]:
+    """``word`` and, for an -ing or -ed form, the verbs it may come from ("sanding": sand, "taping": tape, "hemming": hem)."""
     forms = {word}
-    if word.endswith("ing") and len(word) > 5:
-        root = word[:-3]
-        forms |= {root, root + "e"} | ({root[:-1]} if len(root) > 2 and root[-1] == root[-2] else set())
+    for ending in ("ing", "ed"):
+        if word.endswith(ending) and len(word) > len(ending) + 2:
+            root = word[:-len(ending)]
+            forms |= {root, root + "e"} | ({root[:-1]} if len(root) > 2 and root[-1] == root[-2] else set())
     return forms
 
 
@@ -93,11 +94,12 @@ def context_items(grounding: Grounding, domain: Domain) -> set[str]:
     return out
 
 
-def _verbs(action: Action) -> set[str]:
+def verbs_of(action: Action) -> set[str]:
+    """The verbs that name ``action``: the first word of its name, and of its description where a verb."""
     verbs = {stem(action.name.split("_")[0])}
     first = tokenize(action.description)[:1]
     if first and first[0].endswith("s") and first[0].isalpha():  # "Sands a board...": a verb, third person
-        verbs.add(stem(first[0][:-1]) if not first[0].endswith("es") else stem(first[0][:-2]))
+        verbs |= {stem(first[0][:-1])} | ({stem(first[0][:-2])} if first[0].endswith("es") else set())  # places, pushes
     return verbs
 
 

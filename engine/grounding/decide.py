@@ -165,8 +165,8 @@ def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ..
         if swaps:
             fits[task_id] = swaps
     if not fits:  # no swap: the one task named in part whose items cover what the message names, if one
-        covering = [t for t in dict.fromkeys([*g.partial, *g.heads])
-                    if named and set(named) <= set(_task_args(domain.tasks[t], domain))]
+        covering = [t for t in dict.fromkeys([*g.partial, *g.heads]) if named and
+                    set(named) <= set(_task_args(domain.tasks[t], domain)) | set(_task_amounts(domain.tasks[t], domain))]
         return (covering, g.changes) if len(covering) == 1 else ([], g.changes)
     if len(fits) != 1:  # several tasks it could be: no reading
         return [], g.changes

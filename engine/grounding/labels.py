@@ -135,7 +135,8 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
     for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
         if word in words:
             return kind
-    after_determiner = i > 0 and toks[i - 1] in DETERMINERS  # "this place", "the order": a noun
+    after_determiner = i > 0 and (toks[i - 1] in DETERMINERS or toks[i - 1] in NUMBERS or toks[i - 1].isdigit())
+    # "this place", "the order", "six spoons": a noun
     if (word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would")) \
             and not after_determiner:
         return "verb"

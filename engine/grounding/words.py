@@ -25,7 +25,8 @@ FILLER = {
 } | DETERMINERS
 # Words that count an item in its own units ("two slices of cake", "three scoops of ice cream"), read as filler
 # (stemmed) unless the domain names them as an item.
-MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet"}
+MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet", "spoon",
+            "spoonful", "teaspoon", "tablespoon", "pump", "splash", "dash", "pinch", "handful", "dollop", "knob"}
 REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order",
                  "need", "grab", "fancy"}
 DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab"}

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
+from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
+from ..grounding.actions import verb_forms, verbs_of
 from ..grounding.decide import social
 from ..grounding.words import CHATTER, FILLER, OPS_WORDS
 from ..registry import Port
@@ -13,7 +15,7 @@ from .base import EngineBehaviour, leaf
 from .planning import task_dict
 
 DECIDES = ["clear", "modification", "infeasible", "ambiguous", "fallback"]  # fallback: small talk alone
-LOOSE = ["stray", "unnamed", "doubts", "edit_words", "tasks", "unknown", "items", "changes", "quantities"]
+LOOSE = ["stray", "unnamed", "doubts", "edit_words", "tasks", "unknown", "items", "changes", "quantities", "only"]
 # Edit words that change a task whatever follows them; "with", "no", "just", "more" also sit in task names
 # and everyday requests, so alone they say nothing.
 EDIT_WORDS = OPS_WORDS - {"with", "no", "just", "more", "hold", "leave", "change", "rather", "times", "topped",
@@ -39,14 +41,32 @@ class GroundRequest(EngineBehaviour):
         talk = social(grounding, domain)
         decision = decide(grounding, domain) or _answer(conversation.user_input, previous, domain) or \
             (Decision("fallback") if talk else None)
+        decision = _beyond_limits(decision, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
+        beyond = _beyond_limits(lenient, domain)
+        limits = beyond if beyond is not lenient else None
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
-                              "lenient": lenient.as_dict() if lenient else None, "social": list(talk)})
+                              "lenient": lenient.as_dict() if lenient else None,
+                              "limits": limits.as_dict() if limits else None, "social": list(talk)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
                           decision=decision.category if decision else None)
         return Status.SUCCESS
+
+
+def _beyond_limits(decision: Decision | None, domain) -> Decision | None:
+    """A change whose plan would ask for more than the domain's limits or stock allow is infeasible, with why
+    ("this would need 10 bags and there are only 4 in stock"); any other decision as it is."""
+    if decision is None or decision.category != "modification" or decision.edit is None:
+        return decision
+    try:
+        apply_edit(decision.edit, domain)
+    except PlanError as exc:
+        if exc.limit:
+            why = str(exc).split(";")[0]
+            return Decision("infeasible", decision.task, decision.edit, reason=why[:1].upper() + why[1:])
+    return decision
 
 
 PREVIOUS_CHARS = 2000  # of the robot's previous message, read for the options it offered (~70 ms at most)
@@ -76,9 +96,11 @@ def _previous_robot(conversation: Conversation) -> str | None:
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
       params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
-              "reading": {"enum": ["sure", "lenient"], "default": "sure",
+              "reading": {"enum": ["sure", "lenient", "limits"], "default": "sure",
                           "description": "Grounding's sure decision, or its best reading despite doubts (to "
-                                         "propose an edit once a check has found the request is a change)."}},
+                                         "propose an edit once a check has found the request is a change), or "
+                                         "that best reading's change found beyond the domain's limits or stock "
+                                         "(infeasible, with why)."}},
       required=("decides",),
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "out", "The known task (clear, modification).", "task"),
@@ -90,7 +112,7 @@ class CatalogueGuard(EngineBehaviour):
     def run(self) -> Status:
         """SUCCESS, writing the task, edit, candidates and reason, when the decision is ``decides``."""
         wanted = self.params["decides"]
-        reading = "lenient" if self.params.get("reading") == "lenient" else "decision"
+        reading = {"lenient": "lenient", "limits": "limits"}.get(self.params.get("reading", ""), "decision")
         decision = (self.read("grounding") or {}).get(reading)
         if not decision or decision["category"] != wanted:
             self.runtime.note(self, decides=wanted, decision=decision["category"] if decision else None)
@@ -145,6 +167,7 @@ class GroundingAccounts(EngineBehaviour):
         mentioned = {m["task"] for m in g.get("tasks", [])}
         named = mentioned | set(g.get("partial", [])) | set(g.get("heads", []))
         return {"stray": strays, "doubts": list(g.get("doubts", [])), "edit_words": ops,
+                "only": _only_some(g.get("text", ""), steps, self.runtime.domain),
                 "unnamed": [] if task_id in named else [str(task_id)],
                 "tasks": sorted(mentioned - {task_id}),
                 "unknown": [u["text"] for u in g.get("unknown", [])],
@@ -152,6 +175,19 @@ class GroundingAccounts(EngineBehaviour):
                 "changes": [str(c.get("op")) for c in g.get("changes", [])],
                 "quantities": [q.get("text") or str(q.get("value")) for q in g.get("quantities", [])
                                if not (q.get("of") == "task" and q.get("value") == 1)]}
+
+
+def _only_some(text: str, steps, domain) -> list[str]:
+    """ "just"/"only" before the verb of one of the task's actions when the task does more than that ("just sand
+    the board" of a task that sands and paints): the words, else nothing."""
+    verbs = {a: verbs_of(domain.actions[a]) for a in {s.action for s in steps}}
+    toks = tokenize(text)
+    found = []
+    for i, word in enumerate(toks[:-1]):
+        named = {a for a, v in verbs.items() if verb_forms(stem(toks[i + 1])) & v}
+        if word in ("just", "only") and named and len(verbs) > len(named):
+            found.append(f"{word} {toks[i + 1]}")
+    return found
 
 
 def _name_words(task) -> set[str]:

@@ -176,11 +176,13 @@ class Scorers:
     def intent(self, runtime: Any) -> Evidence | None:
         """An answer to a proposal that reads as a plain yes or no (grounding of the reply, no model)."""
         from ..grounding import ground
-        from ..semantic.intent import read_intent
+        from ..semantic.intent import hesitates, read_intent
 
         text = runtime.conversation().user_input
         g = ground(text, self.domain)
         intent = read_intent(text, bool(g.tasks or g.items or g.changes))
+        if hesitates(intent, text):  # nothing runs on a "hmm, I'm not so sure", whatever a head makes of it
+            return Evidence(0.0, 0.5, "intent", "the reply hesitates: it is no acceptance", True)
         if intent.kind is None:
             return None
         return Evidence(1.0 if intent.kind == "accept" else 0.0, 0.5, "intent",

@@ -66,6 +66,17 @@ def read_intent(text: str, names_something: bool = False) -> Intent:
     return Intent(kind, accept, reject, change, len(words))
 
 
+HEDGES = {"maybe", "perhaps", "guess", "suppose", "unsure", "dunno", "hmm", "hm", "um", "uh", "er", "erm",
+          "wonder", "might"}
+
+
+def hesitates(intent: Intent, text: str) -> bool:
+    """Whether an answer that reads as neither yes nor no hedges ("Hmm, I'm not so sure about that..."): it
+    has a word against, or hedges, so that it is no acceptance whatever else scores it."""
+    words = set(_WORD.findall(text.lower()))
+    return intent.kind is None and (intent.reject_words > 0 or bool(words & HEDGES))
+
+
 def referent(text: str, previous: str | None, domain) -> str | None | bool:
     """What a message that only answers ("yes please", "that one") refers to: the one task the robot's
     previous message (a question) named, or None (it names none, or several); False when the message says more than an
