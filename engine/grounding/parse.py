@@ -12,7 +12,7 @@ from ..domain import Domain
 from ..domain.edit import ALL
 from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (AUX_QUESTION, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
+from .words import (AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
                     WH, stem, tokenize)
 
 
@@ -351,6 +351,8 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
         if lab.used or lab.kind in ("filler", "punct", "conj", "task", "verb", "op", "ref"):
             continue
         after = labels[i + 1] if i + 1 < len(labels) else None
+        if lab.word in CHATTER or lab.word in AS_IS and after is not None and after.kind == "task":
+            continue  # "Morning! A latte for me", "the usual one": words around a request, or "as it is"
         if lab.kind in ("wh",):
             parse.doubts.append("a question")
         elif lab.kind in ("neg", "vague", "talk"):

@@ -44,6 +44,8 @@ VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "t
 DESCRIPTIVE = {"red", "green", "yellow", "orange", "brown", "white", "black", "purple", "pink", "golden", "ripe",
                "unripe", "overripe", "large", "big", "small", "tiny", "huge", "thick", "thin", "organic", "local",
                "juicy", "proper", "normal", "regular", "ordinary", "real"}
+# Words before a task name that ask for it as it is ("a regular one", "the usual, please").
+AS_IS = {"regular", "normal", "usual", "standard", "ordinary", "classic", "original", "same"}
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
             "eighth": 8, "ninth": 9, "tenth": 10, "last": -1, "latter": -1, "former": 1}
 UNITS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
