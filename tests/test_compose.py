@@ -120,3 +120,24 @@ def test_the_closing_step_is_the_one_of_the_tasks_that_use_the_asked_actions():
     kitchen = load_domain("kitchen")
     assert compose([("mop_floor", ())], kitchen).steps == [
         "retrieve_cleaning_supplies()", "mop_floor()", "return_supplies()", "report_completion()"]
+
+
+@pytest.mark.parametrize("domain, text, step", [
+    ("barista", "A mocha made with oat milk.", "steam_milk(oat_milk, 2)"),  # the best reading of the task named
+    ("household", "Tidy the living room and also pick up the dirty laundry.", "pick_up(dirty_laundry, 1)"),
+])
+def test_a_change_of_the_task_named_is_proposed_before_any_check(domain, text, step):
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", domain, NoLLM(), calibration=None) as s:
+        reply = s.send(text)
+    assert reply.category == "modification" and not reply.done and step in parse_plan(reply.proposal).steps
+    assert not any(n["node"].endswith("is_ambiguous") for n in reply.notes), "decided before the heads"
+
+
+def test_a_vague_request_is_no_change_of_a_task_by_analogy():
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        reply = s.send("Could I get something with eggs and maybe some toast?")
+    assert reply.proposal is None or reply.category != "modification"

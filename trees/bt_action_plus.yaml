@@ -104,6 +104,17 @@ root:
               children:
                 - {type: compose_plan, name: names actions on known things, output: plan, sure: true}
                 - {type: subtree, name: propose grounded actions, ref: propose_checked_plan}
+            - type: sequence
+              name: best reading is a change
+              children:
+                - {type: catalogue_guard, name: reads a change of the task named, decides: modification,
+                   reading: named, task: task, edit: edit}
+                - {type: subtree, name: propose the best reading, ref: propose_edit}
+            - type: sequence
+              name: a known task and more actions
+              children:
+                - {type: compose_plan, name: composes on a named task, output: plan}
+                - {type: subtree, name: propose task and actions, ref: propose_checked_plan}
             - {type: subtree, name: ask the model, ref: calibrated_checks}
 
 subtrees:

@@ -147,11 +147,14 @@ def _on_the_side(g: Grounding) -> bool:
 
 def _unplaced(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     """Additions for the items the message names that neither the task nor any change has ("the usual,
-    and throw a biscuit on top"): the best reading of an item said beside a task is that it goes in."""
+    and throw a biscuit on top"): the best reading of an item said beside a task is that it goes in as well."""
+    if "or" in tokenize(g.text):
+        return []  # "the X or the um Y": a choice, not an addition
     present = set(_task_amounts(domain.tasks[task_id], domain)) | set(_task_args(domain.tasks[task_id], domain))
     changed = {c.get(key) for c in g.changes for key in ("item", "old", "new")}
     counts = {q["ref"]: q["value"] for q in g.quantities if q["of"] == "item"}
-    return [{"op": "add", "item": item, "count": counts.get(item)} for item in g.items
+    explicit = {} if "with" in tokenize(g.text) else {"explicit": True}  # "with X" may mean instead of its own
+    return [{"op": "add", "item": item, "count": counts.get(item), **explicit} for item in g.items
             if item in domain.items and item not in present and item not in changed]
 
 

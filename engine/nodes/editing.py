@@ -10,7 +10,7 @@ from ..domain.compose import compose
 from ..domain.edit import Edit
 from ..domain.plan import edit_schema
 from ..domain.planner import PlanError, apply_edit, text
-from ..grounding import ground
+from ..grounding import ground, tokenize
 from ..grounding.actions import asked_steps, context_items, dropped_actions
 from ..grounding.words import CHATTER
 from ..llm.base import LLMError
@@ -106,6 +106,9 @@ class ComposePlan(EngineBehaviour):
             plan = compose(wanted, domain, base, title=_title(task, wanted, drop), drop=drop)
         except PlanError as exc:
             return self._fail(str(exc))
+        known = _the_known_task(plan, g["text"], domain) if not task else None
+        if known:
+            return self._fail(f"the steps asked for are those of {known.title}")
         mentioned = {str(a) for s in plan.steps for a in parse_call(s)[1]}
         where = context_items(grounding, domain)
         missing = [i for i in grounding.items if i not in mentioned | where and not _made_from(i, plan, domain)]
@@ -135,6 +138,19 @@ def _title(task, wanted: list, drop: list[str]) -> str:
         return asked
     without = f" without {' or '.join(name.replace('_', ' ') for name in drop)}" if drop else ""
     return f"{task.title}{without}" + (f", then {asked}" if asked else "")
+
+
+def _the_known_task(plan, text: str, domain):
+    """The known task the composed plan is, but for steps that change nothing ("sand and paint the board": the
+    task that does just that and inspects it), unless the message says "just" or "only" (a part of it)."""
+    if {"just", "only"} & set(tokenize(text)):
+        return None
+    steps = set(plan.steps)
+    for task in domain.tasks.values():
+        rest = [s for s in task.steps if s.text not in steps]
+        if steps <= {s.text for s in task.steps} and not any(any(domain.actions[s.action].bind(s.args)) for s in rest):
+            return task
+    return None
 
 
 def _made_from(item: str, plan, domain) -> bool:

@@ -8,7 +8,8 @@ from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.actions import verb_forms, verbs_of
 from ..grounding.decide import social
-from ..grounding.words import CHATTER, FILLER, OPS_WORDS
+from ..grounding.lexicon import lexicon
+from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE
 from ..registry import Port
 from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
@@ -45,14 +46,24 @@ class GroundRequest(EngineBehaviour):
         lenient = decision or decide(grounding, domain, lenient=True)
         beyond = _beyond_limits(lenient, domain)
         limits = beyond if beyond is not lenient else None
+        named = lenient if lenient and _names_its_task(grounding, lenient, domain) else None
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
                               "lenient": lenient.as_dict() if lenient else None,
+                              "named": named.as_dict() if named else None,
                               "limits": limits.as_dict() if limits else None, "social": list(talk)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
                           decision=decision.category if decision else None)
         return Status.SUCCESS
+
+
+def _names_its_task(grounding, decision: Decision, domain) -> bool:
+    """Whether a best reading rests on the task the message names (not on an analogy) and the message has no
+    vague word ("something with nuts"), so that it may be proposed before any check is asked."""
+    vague = VAGUE | lexicon(domain).vague
+    return decision.task in {m.task for m in grounding.tasks} and \
+        not any(t in vague or stem(t) in vague for t in tokenize(grounding.text))
 
 
 def _beyond_limits(decision: Decision | None, domain) -> Decision | None:
@@ -96,11 +107,12 @@ def _previous_robot(conversation: Conversation) -> str | None:
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
       params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
-              "reading": {"enum": ["sure", "lenient", "limits"], "default": "sure",
-                          "description": "Grounding's sure decision, or its best reading despite doubts (to "
-                                         "propose an edit once a check has found the request is a change), or "
-                                         "that best reading's change found beyond the domain's limits or stock "
-                                         "(infeasible, with why)."}},
+              "reading": {"enum": ["sure", "lenient", "named", "limits"], "default": "sure",
+                          "description": "Grounding's sure decision; or its best reading despite doubts (to "
+                                         "propose an edit once a check has found the request is a change); or "
+                                         "that reading where it rests on the task the message names and no vague "
+                                         "word (to propose before any check); or the best reading's change found "
+                                         "beyond the domain's limits or stock (infeasible, with why)."}},
       required=("decides",),
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "out", "The known task (clear, modification).", "task"),
@@ -112,7 +124,8 @@ class CatalogueGuard(EngineBehaviour):
     def run(self) -> Status:
         """SUCCESS, writing the task, edit, candidates and reason, when the decision is ``decides``."""
         wanted = self.params["decides"]
-        reading = {"lenient": "lenient", "limits": "limits"}.get(self.params.get("reading", ""), "decision")
+        reading = {"lenient": "lenient", "named": "named", "limits": "limits"}.get(self.params.get("reading", ""),
+                                                                                   "decision")
         decision = (self.read("grounding") or {}).get(reading)
         if not decision or decision["category"] != wanted:
             self.runtime.note(self, decides=wanted, decision=decision["category"] if decision else None)
