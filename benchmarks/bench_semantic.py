@@ -80,12 +80,20 @@ def heads_and_tree() -> None:
 def leave_one_domain_out() -> None:
     from engine.semantic.fit import fit_heads
 
+    import shutil
+    import tempfile
+
     tree = load_tree(resolve_tree("bt_action_plus"))
-    print("\nleave-one-domain-out: heads fitted on the other two domains' calibration data, on the cases")
+    print("\nleave-one-domain-out: heads fitted on the other two domains' calibration data, on the cases of a "
+          "copy of the domain without its calibration data (as a domain never seen: no own heads, no own "
+          "labelled examples to compare with)")
     for name in DOMAINS:
         others = [load_domain(d) for d in DOMAINS if d != name]
         prior = fit_heads(resolve_tree("bt_action_plus"), others).heads
-        domain = load_domain(name)
+        unseen = Path(tempfile.mkdtemp()) / name
+        shutil.copytree(load_domain(name).path.parent, unseen,
+                        ignore=shutil.ignore_patterns("calibration.yaml", "calibrated"))
+        domain = load_domain(unseen)
         result = evaluate(tree, domain, Untrusted(), load_cases(domain), heads=prior,
                           calibration=heads_alone(name))
         s = result.summary()
