@@ -10,35 +10,42 @@ message says, else from the amount the domain's tasks use, else the parameter's 
 
 from __future__ import annotations
 
+import weakref
+
 from ..domain import Domain
 from ..domain.calls import Arg
 from ..domain.model import Action, allowed_items
 from ..domain.params import low
 from ..domain.simulation import makers
-from .labels import label_words
-from .lexicon import find_tasks, lexicon
 from .parse import Grounding
-from .words import GLUE, stem, tokenize
+from .words import FILLER, GLUE, stem, tokenize
 
 PlanStep = tuple[str, tuple[Arg, ...]]
+
+
+_VERBS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> [(action, its verbs)]
+
+
+def _verb_index(domain: Domain) -> list[tuple[Action, set[str]]]:
+    if domain not in _VERBS:
+        _VERBS[domain] = [(action, verbs_of(action)) for action in domain.actions.values()]
+    return _VERBS[domain]
 
 
 def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     """The steps the message asks for by action, in the order said (none when it asks for none)."""
     toks = tokenize(grounding.text)
     stems = [stem(t) for t in toks]
-    lex = lexicon(domain)
-    _, taken, _ = find_tasks(stems, lex)
-    items = [(lab.start, lab.value) for lab in label_words(toks, stems, lex, taken) if lab.kind == "item"]
     counts = {q["ref"]: q["value"] for q in grounding.quantities if q["of"] == "item"}
     said = set(stems)
     out: list[PlanStep] = []
     skipped = {at for at, _ in _negated(toks)}
     for at, word in enumerate(stems):
-        for action in domain.actions.values():
-            if at in skipped or not verb_forms(word) & verbs_of(action):
+        forms = verb_forms(word)
+        for action, verbs in _verb_index(domain):
+            if at in skipped or not forms & verbs:
                 continue
-            later = [item for start, item in items if start > at]
+            later = [item for start, item in grounding.places if start > at]
             step = _bind(action, later, counts, domain, said)
             if step is not None and step not in out:
                 out.append(step)
@@ -80,17 +87,13 @@ LOCATING = {"from", "in", "at", "inside", "near", "by"}  # "the blanket from the
 def context_items(grounding: Grounding, domain: Domain) -> set[str]:
     """Items the message names only to say where ("the shoes in the hall"): after a locating word."""
     toks = tokenize(grounding.text)
-    stems = [stem(t) for t in toks]
-    lex = lexicon(domain)
-    _, taken, _ = find_tasks(stems, lex)
-    labels = label_words(toks, stems, lex, taken)
     out = set()
-    for i, lab in enumerate(labels):
-        k = i - 1
-        while k >= 0 and labels[k].kind == "filler" and labels[k].word not in LOCATING:
+    for start, item in grounding.places:
+        k = start - 1
+        while k >= 0 and toks[k] in FILLER and toks[k] not in LOCATING:
             k -= 1
-        if lab.kind == "item" and k >= 0 and labels[k].word in LOCATING:
-            out.add(lab.value)
+        if k >= 0 and toks[k] in LOCATING:
+            out.add(item)
     return out
 
 

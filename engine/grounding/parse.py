@@ -36,6 +36,7 @@ class Grounding:
             the domain lacks.
         doubts: why the parse is unsure (any makes ``decide`` abstain).
         stray: words nothing explains (make ``decide`` abstain, except to decline an unknown thing).
+        places: ``(token index, item)`` of each item named, in order (where the composer binds an action).
     """
 
     text: str
@@ -51,6 +52,7 @@ class Grounding:
     unknown: tuple[dict, ...] = ()
     doubts: tuple[str, ...] = ()
     stray: tuple[str, ...] = ()
+    places: tuple[tuple[int, str], ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
         """Plain JSON values (lists, dicts, strings, numbers)."""
@@ -138,7 +140,7 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
         partial=tuple(sorted(partial)), items=tuple(dict.fromkeys(lab.value for lab in labels if lab.kind == "item")),
         quantities=tuple(parse.quantities), changes=tuple(parse.changes), option=option,
         offered=tuple(offered or ()), unknown=tuple(parse.unknown), doubts=tuple(dict.fromkeys(parse.doubts)),
-        stray=tuple(stray))
+        stray=tuple(stray), places=tuple((lab.start, lab.value) for lab in labels if lab.kind == "item"))
 
 
 def _is_question(toks: list[str]) -> bool:
