@@ -80,6 +80,13 @@ def test_vague_words_are_unique_non_empty_strings(tmp_path, words):
     ("barista", "A cappuccino with goat's milk, please.", ("infeasible", "I don't have goat milk")),
     # "a mess" (household vague_words) and "this place" (no request to place anything)
     ("household", "This place is a real mess.", None),
+    # a clause that only says how things are gives a reason, not a part of the request; one that adds a thing
+    # does not
+    ("barista", "A mocha, it is freezing out there.", ("clear", "mocha")),
+    ("barista", "A flat white, in a paper cup", None),
+    ("barista", "A latte, the milk is off", None),
+    ("household", "We have finished our meal, clear the table please.", ("clear", "clear_the_dining_table")),
+    ("household", "My back's aching, help me out.", None),  # "my back": no thing asked for, so none declined
 ])
 def test_shipped_domains(domain, text, expected):
     d = load_domain(domain)
@@ -315,6 +322,7 @@ SOCIAL_CASES = [
     ("Thanks, bye!", ("thanks", "bye")),
     ("hello there", ("greeting",)),
     ("Good evening, Gregory!", ("greeting",)),  # the robot's name is no request
+    ("Thanks Gregory, have a good day!", ("thanks",)),  # "a good day": nothing to make
     ("ok, cheers", ("thanks", "okay")), ("no", ("no",)), ("Okay.", ("okay",)),
     ("Thanks, and pancakes please", ()),  # a task named: a request, not small talk
     ("hi, I could eat something", ()),  # a vague request
@@ -340,6 +348,15 @@ def test_the_default_robot_answers_thanks_and_goodbye_without_listing_or_guessin
     assert hello.category == bye.category == "fallback" and not hello.calls and not bye.calls
     assert hello.text.startswith("Hello! What can I do for you? I can do these: bacon and egg sandwich")
     assert bye.text == "You're welcome! Goodbye, see you soon!"
+
+
+def test_a_social_phrase_is_not_declined_as_a_thing_to_make():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "barista", NoLLM(), calibration=None) as s:
+        reply = s.send("Thanks Mika, have a nice day!")
+    assert reply.category == "fallback" and reply.text.startswith("You're welcome!") and not reply.calls
 
 
 def test_no_when_nothing_is_proposed_asks_what_instead():

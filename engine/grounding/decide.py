@@ -278,8 +278,8 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     grounding found no task, item, change or unknown thing, and every word is social, filler or the robot's
     name ("Thanks, bye!", "Good morning, Pip!"). Empty when the message says anything more."""
     g = grounding
-    if g.tasks or g.items or g.changes or g.unknown or g.heads or g.partial or g.quantities:
-        return ()
+    if g.tasks or g.items or g.changes or g.heads or g.partial or g.quantities:
+        return ()  # an unknown thing made of social words only ("have a good day") is still small talk
     said = [t for t in tokenize(g.text) if t not in PUNCT]
     names = lexicon(domain).names
     allowed = FILLER | SOCIAL_COMPANY | set().union(*SOCIAL.values())

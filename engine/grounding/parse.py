@@ -12,7 +12,7 @@ from ..domain import Domain
 from ..domain.edit import ALL
 from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
+from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
                     WH, stem, tokenize)
 
 
@@ -301,12 +301,14 @@ def _request_frames(parse: _Parse) -> None:
         if lab.used or lab.kind not in ("verb", "unknown", "vocab") or lab.kind != "verb" and i != start:
             continue
         nxt = labels[i + 1].word if i + 1 < len(labels) else ""
+        if lab.kind == "verb" and lab.word in ("have", "had", "got") and nxt.endswith("ed"):
+            continue  # "we have finished eating": a tense, not a request to have something
         if lab.kind == "verb":
             verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
             first = i + 1
         elif nxt in DETERMINERS | {"me", "us"}:  # an imperative: "mow the lawn"
             verb, first = lab.word, i + 1
-        elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in DETERMINERS for k in range(i))):
+        elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in ARTICLES for k in range(i))):
             verb, first = "make", i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)"
         else:
             continue
@@ -349,8 +351,9 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
     for p in lex.task_phrases:
         heads.setdefault(p.head, []).append(p.ref)
     stray, named = [], []
+    said = _statements(labels) if mentions else set()
     for i, lab in enumerate(labels):
-        if lab.used or lab.kind in ("filler", "punct", "conj", "task", "verb", "op", "ref"):
+        if lab.used or lab.kind in ("filler", "punct", "conj", "task", "verb", "op", "ref") or i in said:
             continue
         after = labels[i + 1] if i + 1 < len(labels) else None
         if lab.word in CHATTER or lab.word in AS_IS and after is not None and after.kind == "task":
@@ -376,6 +379,30 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
     if named and all(word in heads for word in named):
         return list(dict.fromkeys(candidates)), stray
     return [], stray
+
+
+BE = {"is", "are", "was", "were", "am", "be", "been"}
+
+
+def _statements(labels: list[Label]) -> set[int]:
+    """The labels of clauses that only say how things are ("The worktops are sticky, wipe the counters",
+    "a latte, it is boiling outside"): a clause between punctuation with a form of "be" (or "have" + a past
+    participle: "we have finished") and no task, item,
+    number, edit or negation word. They give the reason for a request, not a part of it."""
+    out: set[int] = set()
+    clause: list[int] = []
+    for i, lab in enumerate([*labels, None]):
+        if lab is not None and lab.kind != "punct":
+            clause.append(i)
+            continue
+        kinds = {labels[k].kind for k in clause}
+        words = {labels[k].word for k in clause}
+        perfect = any(labels[k].word in ("have", "has", "had") and labels[k + 1].word.endswith("ed")
+                      for k in clause[:-1])  # "we have finished eating"
+        if (words & BE or perfect) and not kinds & {"task", "item", "qty", "op", "neg", "ref", "wh", "conj"}:
+            out.update(clause)
+        clause = []
+    return out
 
 
 def _listed(labels: list[Label], i: int) -> bool:

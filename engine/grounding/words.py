@@ -8,6 +8,7 @@ import unicodedata
 from functools import lru_cache
 
 GLUE = {"a", "an", "the", "and", "with", "of", "on", "in", "or", "my", "me", "to", "for", "some", "your"}
+ARTICLES = {"a", "an", "some", "any", "another"}  # "a kite (please)": a thing asked for; "my stomach" is none
 DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "that", "these", "those", "more"}
 FILLER = {
     "please", "pls", "plz", "thanks", "thank", "thx", "cheers", "hi", "hello", "hey", "ok", "okay", "so", "well",

@@ -40,7 +40,10 @@ class GroundRequest(EngineBehaviour):
         previous = _previous_robot(conversation)
         grounding = ground(conversation.user_input, domain, offered=ids, previous=previous)
         talk = social(grounding, domain)
-        decision = decide(grounding, domain) or _answer(conversation.user_input, previous, domain) or \
+        decision = decide(grounding, domain)
+        if talk and decision is not None and decision.category == "infeasible":
+            decision = None  # "have a good day" asks for no day to be made
+        decision = decision or _answer(conversation.user_input, previous, domain) or \
             (Decision("fallback") if talk else None)
         decision = _beyond_limits(decision, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
