@@ -141,3 +141,24 @@ def test_a_vague_request_is_no_change_of_a_task_by_analogy():
     with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
         reply = s.send("Could I get something with eggs and maybe some toast?")
     assert reply.proposal is None or reply.category != "modification"
+
+
+def test_setting_what_a_task_moves_sets_it_all_along():
+    from engine.domain.edit import Edit
+    from engine.domain.planner import apply_edit
+
+    assert apply_edit(Edit("put_the_toys_away", set={"toys": 3}), HOUSEHOLD).steps == [
+        "pick_up(toys, 3)", "put_away(carried_toys, 3)", "return_to_dock()"]
+    assert apply_edit(Edit("take_out_the_rubbish", set={"full_bin_bag": 1}), HOUSEHOLD).steps == [
+        "empty_bins(1)", "take_out_rubbish(1)", "return_to_dock()"]
+
+
+@pytest.mark.parametrize("text, edit", [
+    ("Fold the laundry, but just five of them.", {"set": {"folded_laundry": 5}}),
+    ("Put the toys away, only the two by the door.", {"set": {"toys": 2}}),
+])
+def test_just_so_many_of_a_task_is_its_main_thing_set(text, edit):
+    from engine.grounding import decide
+
+    decision = decide(ground(text, HOUSEHOLD), HOUSEHOLD, lenient=True)
+    assert decision.category == "modification" and decision.edit.as_dict() == {"base_task": decision.task, **edit}

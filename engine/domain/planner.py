@@ -305,7 +305,7 @@ class Planner:
         form = self.form(steps, item)
         if form is None:
             if self.mentions(steps, item):
-                raise self._fixed(item)
+                return self._set_along(steps, item, count)
             return self.add(steps, item, count)
         counts = {i: p[1] for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form}
         spots = list(counts)  # the steps placing it; counts: -> the index of their count
@@ -350,6 +350,31 @@ class Planner:
         if result == steps:
             raise PlanError(f"{self.task.title} has no quantity to scale")
         return result
+
+    def _set_along(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep]:
+        """The steps doing ``count`` of ``item`` where the task neither places nor leaves it (the toys it picks
+        up and puts away): the first counted step that uses or makes it is set to ``count``, and every later
+        counted step along what is made from it in the same proportion; PlanError when no step counts it."""
+        along, factor, out = {item}, None, []
+        for name, args in steps:
+            action = self.domain.actions[name]
+            values = {p.name: a for p, a in zip(action.params, args)}
+            counted = [k for k, p in enumerate(action.params) if p.is_count and any(
+                q == f"${p.name}" and resolve_item_ref(key, values) in along
+                for key, q in (*action.consumes.items(), *action.produces.items()))]
+            if counted:
+                current = int(args[counted[0]])
+                factor = factor if factor is not None else count / current
+                args = tuple(round_count(float(a) * factor) if k in counted else a for k, a in enumerate(args))
+                along |= {i for i, v in self.net((name, args)).items() if v > 0}
+            out.append((name, args))
+        if factor is None:
+            raise self._fixed(item)
+        split: list[PlanStep] = []
+        for step in out:  # a count beyond a parameter's bound is split over several steps
+            k = next((k for k, p in enumerate(self.domain.actions[step[0]].params) if p.is_count), None)
+            split += self._sized(step, k, int(step[1][k])) if k is not None else [step]
+        return self.balance(split)
 
     def _takes_a_one_off(self, step: PlanStep) -> bool:
         """Whether the step takes the whole stock of something nothing makes (the one tool there is)."""

@@ -11,7 +11,7 @@ from ..domain.edit import ALL, Edit
 from ..domain.simulation import item_limit
 from .lexicon import lexicon
 from .parse import Grounding
-from .words import FILLER, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
+from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -75,7 +75,8 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         if tasks:
             g = Grounding(**{**g.__dict__, "changes": changes})
     if tasks and lenient:
-        g = Grounding(**{**g.__dict__, "changes": (*g.changes, *_unplaced(g, tasks[0], domain))})
+        g = Grounding(**{**g.__dict__, "changes": (*g.changes, *_unplaced(g, tasks[0], domain),
+                                                  *_just_so_many(g, tasks[0], domain))})
     if tasks:
         edit = _edit(tasks[0], g.changes, domain, lenient)
         if edit is None:
@@ -137,6 +138,37 @@ def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
     for task_id in edit.then:
         present |= set(_task_amounts(domain.tasks[task_id], domain))
     return all(item in present for item in g.items)
+
+
+def _just_so_many(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
+    """ "Fold the laundry, just four things", "only the one bag": a number after "just"/"only" that names no
+    item sets how much of the task's main thing it does (what its first counted step acts on or makes)."""
+    toks = tokenize(g.text)
+    for i, word in enumerate(toks[:-1]):
+        if word not in ("just", "only"):
+            continue
+        k = i + 1 + (toks[i + 1] == "the")
+        number = NUMBERS.get(toks[k]) if k < len(toks) else None
+        if number is None and k < len(toks) and toks[k].isdigit():
+            number = int(toks[k])
+        if number and not any(q["of"] == "item" and q["value"] == number for q in g.quantities):
+            main = _main_item(domain.tasks[task_id], domain)
+            return [{"op": "add", "item": main, "count": number}] if main else []
+    return []
+
+
+def _main_item(task: Task, domain: Domain) -> str | None:
+    """What the task's first step with a count acts on (its item argument) or makes."""
+    for step in task.steps:
+        action = domain.actions[step.action]
+        if not any(p.is_count for p in action.params):
+            continue
+        items = [str(a) for p, a in zip(action.params, step.args) if p.type == "item" and str(a) in domain.items]
+        if items:
+            return items[0]
+        made = [i for i, v in action.bind(step.args)[1].items() if v > 0 and i in domain.items]
+        return made[0] if made else None
+    return None
 
 
 def _on_the_side(g: Grounding) -> bool:
