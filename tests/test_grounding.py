@@ -322,7 +322,7 @@ SOCIAL_CASES = [
     ("Thanks, bye!", ("thanks", "bye")),
     ("hello there", ("greeting",)),
     ("Good evening, Gregory!", ("greeting",)),  # the robot's name is no request
-    ("Thanks Gregory, have a good day!", ("thanks",)),  # "a good day": nothing to make
+    ("Thanks Gregory, have a good day!", ("thanks", "bye")),  # "a good day": nothing to make, a goodbye
     ("ok, cheers", ("thanks", "okay")), ("no", ("no",)), ("Okay.", ("okay",)),
     ("Thanks, and pancakes please", ()),  # a task named: a request, not small talk
     ("hi, I could eat something", ()),  # a vague request
@@ -356,7 +356,7 @@ def test_a_social_phrase_is_not_declined_as_a_thing_to_make():
 
     with Session("bt_action_plus", "barista", NoLLM(), calibration=None) as s:
         reply = s.send("Thanks Mika, have a nice day!")
-    assert reply.category == "fallback" and reply.text.startswith("You're welcome!") and not reply.calls
+    assert reply.category == "fallback" and reply.text == "You're welcome! Goodbye, see you soon!" and not reply.calls
 
 
 def test_no_when_nothing_is_proposed_asks_what_instead():

@@ -333,7 +333,7 @@ subtrees:
         fallback: >-
           This is a new set of steps{% if plan.title is defined and plan.title %} to {{ plan.title }}{% elif task %}, changed from {{
           task.title }}{% endif %}: {% for step in
-          plan.sequence %}{{ step.action | replace("_", " ") }}{% if not loop.last %}, {% endif %}{% endfor %}.
+          plan.sequence %}{{ step.action | replace("_", " ") | replace("()", "") | replace("(", " (") }}{% if not loop.last %}, {% endif %}{% endfor %}.
           Shall I go ahead?
       - {type: say, name: say plan, text: "{{ reply }}", category: modification}
       - {type: await_user, name: wait for confirmation}

@@ -317,4 +317,7 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     allowed = FILLER | SOCIAL_COMPANY | set().union(*SOCIAL.values())
     if not said or any(t not in allowed and stem(t) not in names for t in said):
         return ()
-    return tuple(kind for kind, words in SOCIAL.items() if any(t in words for t in said))
+    kinds = tuple(kind for kind, words in SOCIAL.items() if any(t in words for t in said))
+    if "have" in said and "day" in said and "bye" not in kinds:  # "have a good day": a goodbye
+        kinds = tuple(k for k in (*kinds, "bye") if k != "okay")
+    return kinds
