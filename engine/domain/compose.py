@@ -10,11 +10,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from .calls import Arg
-from .model import Action, Domain, resolve_item_ref
+from .model import Action, Domain
 from .params import arg_choices, high, low
 from .plan import Plan, check_plan
 from .planner import PlanError, PlanStep, text
-from .simulation import makers, run, users
+from .simulation import item_named, makers, run, users
 
 
 def compose(wanted: Sequence[PlanStep], domain: Domain, base: Sequence[PlanStep] = (), title: str = "",
@@ -59,17 +59,12 @@ def _without_helpers(steps: list[PlanStep], needed: set[str], domain: Domain) ->
     them and put away after): every step left touching such an item makes it or uses it up."""
     out = list(steps)
     for item in needed:
-        touching = [s for s in out if item in _net(s, domain)]
-        if touching and all(_net(s, domain)[item] != 0 for s in touching) and \
-                not any(item in domain.actions[s[0]].bind(s[1])[0] and item in domain.actions[s[0]].bind(s[1])[1]
-                        for s in out):
+        touching = [s for s in out if item in domain.actions[s[0]].net(s[1])]
+        if touching and all(domain.actions[s[0]].net(s[1])[item] != 0 for s in touching) and \
+                not any(item in consumes and item in produces for consumes, produces in
+                        (domain.actions[name].bind(args) for name, args in out)):
             out = [s for s in out if s not in touching]
     return out
-
-
-def _net(step: PlanStep, domain: Domain) -> dict[str, int]:
-    consumes, produces = domain.actions[step[0]].bind(step[1])
-    return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
 
 
 def _settle(steps: list[PlanStep], domain: Domain) -> list[PlanStep]:
@@ -89,8 +84,7 @@ def _settle(steps: list[PlanStep], domain: Domain) -> list[PlanStep]:
             step = _step(users(left.item, domain.actions, domain.items), left.item, left.amount, "consumes", domain)
             if step is None:
                 raise PlanError(f"nothing can use up the {left.item.replace('_', ' ')} it would leave")
-            last = max(i for i, s in enumerate(steps) if left.item in {*domain.actions[s[0]].bind(s[1])[0],
-                                                                        *domain.actions[s[0]].bind(s[1])[1]})
+            last = max(i for i, s in enumerate(steps) if left.item in domain.actions[s[0]].net(s[1]))
             ends = [i for i, s in enumerate(steps) if s[0] in domain.plan_end and i > last]
             at = ends[0] if ends else last + 1
             steps = steps[:at] + [step] + steps[at:]
@@ -122,7 +116,7 @@ def _arguments(action: Action, values: Mapping[str, str], item: str, amount: int
     ``item``'s quantity names set to ``amount`` (within its bounds), other numbers at their minimum."""
     effects = getattr(action, section)
     sized = next((q[1:] for key, q in effects.items() if isinstance(q, str) and q.startswith("$")
-                  and _names(key, values) == item), None)
+                  and item_named(key, values) == item), None)
     args: list[Arg] = []
     for param in action.params:
         if param.name in values:
@@ -138,9 +132,3 @@ def _arguments(action: Action, values: Mapping[str, str], item: str, amount: int
             args.append(choices[0])
     return args
 
-
-def _names(key: str, values: Mapping[str, str]) -> str | None:
-    try:
-        return resolve_item_ref(key, values)
-    except KeyError:
-        return None

@@ -103,6 +103,11 @@ class Action:
         """The parameters as shown in signatures, e.g. ``count: number 1..6``."""
         return ", ".join(f"{p.name}: {p.describe()}" for p in self.params)
 
+    def net(self, args: Iterable[Arg]) -> dict[str, int]:
+        """A call's net change of each item it touches (produced minus consumed)."""
+        consumes, produces = self.bind(args)
+        return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
+
     def bind(self, args: Iterable[Arg]) -> tuple[dict[str, int], dict[str, int]]:
         """What a call with these (already checked) arguments consumes and produces: item -> quantity.
 

@@ -116,8 +116,7 @@ class Planner:
 
     def net(self, step: PlanStep) -> dict[str, int]:
         """The step's net change of each item it touches (produced minus consumed)."""
-        consumes, produces = self.effects(step)
-        return {i: produces.get(i, 0) - consumes.get(i, 0) for i in {*consumes, *produces}}
+        return self.domain.actions[step[0]].net(step[1])
 
     def placement(self, step: PlanStep) -> tuple[str, int] | None:
         """(item, index of its count) when the step places an item: uses it up and makes nothing."""
@@ -332,8 +331,9 @@ class Planner:
     def scale_all(self, steps: list[PlanStep], factor: float) -> list[PlanStep]:
         """The steps with every quantity multiplied by ``factor``, rebalanced; PlanError when nothing changes."""
         out: list[PlanStep] = []
-        tools = {i for s in steps if self._takes_a_one_off(s) for i, v in self.net(s).items() if v > 0}
-        for name, args in steps:
+        one_off = [self._takes_a_one_off(s) for s in steps]
+        tools = {i for s, once in zip(steps, one_off) if once for i, v in self.net(s).items() if v > 0}
+        for (name, args), once in zip(steps, one_off):
             params = self.domain.actions[name].params
             numbers = [i for i, p in enumerate(params) if p.is_count]  # a measure (unit:) is never scaled
             if any(self.net((name, args)).get(tool, 0) < 0 for tool in tools):
@@ -342,7 +342,7 @@ class Planner:
                 scaled = tuple(max(low(params[i]), round_count(float(a) * factor)) if i in numbers else a
                                for i, a in enumerate(args))
                 out += self._sized((name, scaled), numbers[0], int(scaled[numbers[0]]))
-            elif any(v > 0 for v in self.net((name, args)).values()) and not self._takes_a_one_off((name, args)):
+            elif any(v > 0 for v in self.net((name, args)).values()) and not once:
                 out += [(name, args)] * round_count(factor)  # a tool fetched once is fetched once
             else:
                 out.append((name, args))

@@ -174,12 +174,13 @@ def _net(action: Action, section: str, item: str, items: Mapping[str, Item]) -> 
         values = _binding(action, key, item, items)
         if values is None:
             continue
-        if not any(_names(other_key, values) == item for other_key in other):
+        if not any(item_named(other_key, values) == item for other_key in other):
             return values
     return None
 
 
-def _names(key: str, values: Mapping[str, str]) -> str | None:
+def item_named(key: str, values: Mapping[str, str]) -> str | None:
+    """The item an effect key names under ``values`` (None where it names a parameter left open)."""
     try:
         return resolve_item_ref(key, values)
     except KeyError:  # names an unbound parameter

@@ -23,12 +23,13 @@ from .words import FILLER, GLUE, stem, tokenize
 PlanStep = tuple[str, tuple[Arg, ...]]
 
 
-_VERBS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> [(action, its verbs)]
+_VERBS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> {action name: its verbs}
 
 
-def _verb_index(domain: Domain) -> list[tuple[Action, set[str]]]:
+def action_verbs(domain: Domain) -> dict[str, set[str]]:
+    """The verbs of each action of the domain (``verbs_of``), worked out once per domain."""
     if domain not in _VERBS:
-        _VERBS[domain] = [(action, verbs_of(action)) for action in domain.actions.values()]
+        _VERBS[domain] = {name: verbs_of(action) for name, action in domain.actions.items()}
     return _VERBS[domain]
 
 
@@ -42,9 +43,10 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     skipped = {at for at, _ in _negated(toks)}
     for at, word in enumerate(stems):
         forms = verb_forms(word)
-        for action, verbs in _verb_index(domain):
+        for name, verbs in action_verbs(domain).items():
             if at in skipped or not forms & verbs:
                 continue
+            action = domain.actions[name]
             later = [item for start, item in grounding.places if start > at]
             step = _bind(action, later, counts, domain, said)
             if step is not None and step not in out:
@@ -57,9 +59,9 @@ DROPPING = {"without", "not", "no", "skip", "never"}  # "without sanding it down
 
 def dropped_actions(grounding: Grounding, steps: list[PlanStep], domain: Domain) -> set[str]:
     """The actions of ``steps`` the message says to leave out ("the table, without wiping it down")."""
-    used = {name for name, _ in steps}
+    used, verbs = {name for name, _ in steps}, action_verbs(domain)
     return {action for at, word in _negated(tokenize(grounding.text)) for action in used
-            if verb_forms(stem(word)) & verbs_of(domain.actions[action])}
+            if verb_forms(stem(word)) & verbs[action]}
 
 
 def _negated(toks: list[str]) -> list[tuple[int, str]]:

@@ -301,7 +301,7 @@ def _request_frames(parse: _Parse) -> None:
         if lab.used or lab.kind not in ("verb", "unknown", "vocab") or lab.kind != "verb" and i != start:
             continue
         nxt = labels[i + 1].word if i + 1 < len(labels) else ""
-        if lab.kind == "verb" and lab.word in ("have", "had", "got") and nxt.endswith("ed"):
+        if lab.kind == "verb" and _perfect(lab.word, nxt):
             continue  # "we have finished eating": a tense, not a request to have something
         if lab.kind == "verb":
             verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
@@ -384,11 +384,16 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
 BE = {"is", "are", "was", "were", "am", "be", "been"}
 
 
+def _perfect(word: str, after: str) -> bool:
+    """ "have finished", "got dropped": a tense (a form of have with a past participle), not a request."""
+    return word in ("have", "has", "had", "got") and after.endswith("ed")
+
+
 def _statements(labels: list[Label]) -> set[int]:
     """The labels of clauses that only say how things are ("The worktops are sticky, wipe the counters",
-    "a latte, it is boiling outside"): a clause between punctuation with a form of "be" (or "have" + a past
-    participle: "we have finished") and no task, item,
-    number, edit or negation word. They give the reason for a request, not a part of it."""
+    "a latte, it is boiling outside"): a clause between punctuation with a form of "be" (or a perfect tense:
+    "we have finished") and no task, item, number, edit or negation word. They give the reason for a request,
+    not a part of it."""
     out: set[int] = set()
     clause: list[int] = []
     for i, lab in enumerate([*labels, None]):
@@ -397,8 +402,7 @@ def _statements(labels: list[Label]) -> set[int]:
             continue
         kinds = {labels[k].kind for k in clause}
         words = {labels[k].word for k in clause}
-        perfect = any(labels[k].word in ("have", "has", "had") and labels[k + 1].word.endswith("ed")
-                      for k in clause[:-1])  # "we have finished eating"
+        perfect = any(_perfect(labels[k].word, labels[k + 1].word) for k in clause[:-1])
         if (words & BE or perfect) and not kinds & {"task", "item", "qty", "op", "neg", "ref", "wh", "conj"}:
             out.update(clause)
         clause = []

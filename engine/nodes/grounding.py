@@ -6,7 +6,7 @@ from py_trees.common import Status
 
 from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
-from ..grounding.actions import verb_forms, verbs_of
+from ..grounding.actions import action_verbs, verb_forms
 from ..grounding.decide import social
 from ..grounding.lexicon import lexicon
 from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE
@@ -47,7 +47,7 @@ class GroundRequest(EngineBehaviour):
             (Decision("fallback") if talk else None)
         decision = _beyond_limits(decision, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
-        beyond = _beyond_limits(lenient, domain)
+        beyond = _beyond_limits(lenient, domain) if lenient is not decision else lenient  # the sure one is checked
         limits = beyond if beyond is not lenient else None
         named = lenient if lenient and _names_its_task(grounding, lenient, domain) else None
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
@@ -196,7 +196,7 @@ class GroundingAccounts(EngineBehaviour):
 def _only_some(text: str, steps, domain) -> list[str]:
     """ "just"/"only" before the verb of one of the task's actions when the task does more than that ("just sand
     the board" of a task that sands and paints): the words, else nothing."""
-    verbs = {a: verbs_of(domain.actions[a]) for a in {s.action for s in steps}}
+    verbs = {a: v for a, v in action_verbs(domain).items() if a in {s.action for s in steps}}
     toks = tokenize(text)
     found = []
     for i, word in enumerate(toks[:-1]):
