@@ -87,6 +87,11 @@ def test_vague_words_are_unique_non_empty_strings(tmp_path, words):
     ("barista", "A latte, the milk is off", None),
     ("household", "We have finished our meal, clear the table please.", ("clear", "clear_the_dining_table")),
     ("household", "My back's aching, help me out.", None),  # "my back": no thing asked for, so none declined
+    # an item's synonym that is also a word of talk ("can" of the watering can) names it only as a noun
+    ("household", "Pip, can you get my glasses?", ("clear", "bring_my_reading_glasses")),
+    # a name heard as two words, and "with out" for "without"
+    ("kitchen", "full English with out the mush rooms",
+     ("modification", "full_english_breakfast", {"remove": ["mushrooms"]})),
 ])
 def test_shipped_domains(domain, text, expected):
     d = load_domain(domain)
@@ -380,3 +385,53 @@ def test_a_grounded_decline_and_an_executed_change_read_as_sentences():
         done = s.send("yes")
     assert decline.text == "I'm sorry, but I can't do that. I don't know how to wash my car."
     assert done.text == "Great, I will start on pancakes with maple syrup and berries with double maple syrup now."
+
+
+def test_short_words_that_sound_different_are_not_slips_of_each_other():
+    d = load_domain("household")
+    g = ground("Two glasses of water, one for me and one for my wife.", d)
+    assert "cleaning_wipes" not in g.items
+    assert "kitchen_counter" not in ground("Give me a hand with the clutter.", d).items
+    assert "watering_can" in ground("Fetch the can from the shed.", d).items
+
+
+def test_yes_after_a_decline_takes_no_task_that_a_statement_named():
+    """A decline that names the task in a statement and then asks "would you like something else?": a "yes"
+    to that question is not a yes to the task (it was a false execution); to a question naming it, it is."""
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+    from engine.semantic.intent import referent
+
+    d = load_domain("kitchen")
+    decline = ("I'm sorry, but I can't do that: bean and cheese quesadilla always uses the same amount of beans. "
+               "Would you like something else?")
+    assert referent("Great, go ahead.", decline, d) is None
+    assert referent("Great, go ahead.", "Just to be sure: would you like the bean and cheese quesadilla?", d) \
+        == "bean_and_cheese_quesadilla"
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        s.situate([("user", "A quesadilla with twice the beans"), ("robot", decline)])
+        reply = s.send("Great, go ahead.")
+    assert not reply.done and reply.category != "clear"
+
+
+@pytest.mark.parametrize("text, asks", [
+    ("So what can you actually do?", True), ("Do you do anything vegetarian?", True),
+    ("Surprise me with something nice.", True), ("What would you pick?", True),
+    ("What's your favourite room in the house?", False), ("Do you take card?", False),
+    ("How do you make a quesadilla?", False),  # names a task: not a question about what there is
+    ("Can you wash my car?", False),  # asks for a thing the domain lacks
+])
+def test_a_question_about_what_there_is_asks_for_options(text, asks):
+    from engine.grounding.decide import asks_for_options
+
+    assert asks_for_options(ground(text, KITCHEN)) is asks
+
+
+def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:
+        reply = s.send("So what can you actually do?")
+    assert reply.category == "ambiguous" and not reply.done and not reply.calls
+    assert "Which one would you like" in reply.text  # an offer of tasks (the heads' likeliest, or every one)

@@ -80,7 +80,7 @@ def test_an_action_that_always_places_one_item_adds_removes_and_sets_it():
     assert not any(s.startswith("add_chocolate") for s in
                    apply_edit(Edit("mocha", remove=("chocolate_powder",)), barista).steps)
     # An action that uses up a count of one item and passes nothing on (serving the order) places nothing.
-    with pytest.raises(PlanError, match="no action places drink"):
+    with pytest.raises(PlanError, match="none of my steps can add drink"):
         apply_edit(Edit("americano", add=("drink",)), barista)
 
 
@@ -133,13 +133,13 @@ def test_the_title_says_what_changed():
 @pytest.mark.parametrize("edit, message", [
     (Edit("bean_and_cheese_quesadilla", remove=("cheese",)),
      "without cheese nothing of bean and cheese quesadilla is left: cook_quesadilla() needs it"),
-    (Edit("bean_and_cheese_quesadilla", scale={"cheese": 2}),
+    (Edit("bean_and_cheese_quesadilla", scale={"cheese": 0.5}),
      "bean and cheese quesadilla always uses the same amount of cheese"),
     (Edit("bean_and_cheese_quesadilla", swap=(("beans", "vegetables"),)), "beans cannot be swapped"),
     (Edit("clean_living_room_floor", scale={ALL: 2}), "clean living room floor has no quantity to scale"),
     (Edit("pancakes_with_maple_syrup_and_berries", remove=("bacon",)),
      "pancakes with maple syrup and berries has no bacon to leave out"),
-    (Edit("pancakes_with_maple_syrup_and_berries", add=("jelly",)), "no action places jelly"),
+    (Edit("pancakes_with_maple_syrup_and_berries", add=("jelly",)), "none of my steps can add jelly"),
     (Edit("full_english_breakfast", scale={ALL: 5}), "this would need 10 sausages and there are only 8 in stock"),
     (Edit("pancakes_with_maple_syrup_and_berries", scale={"maple_syrup": 7}),
      "this would need 7 maple syrup and there are only 6 in stock; ask for less"),

@@ -3,11 +3,16 @@ loop feeds the checker's messages back, and uninformative checks make the robot 
 
 import json
 
+import pytest
+
 from engine.config.load import load_tree
+from engine.domain import load_domain
+from engine.domain.planner import Edit, PlanError
 from engine.domain.plan import check_plan, parse_plan
 from engine.llm.scripted import ScriptedLLM
 from engine.runtime.calibration_data import Calibration, NodeFit, prompt_fingerprint
 from engine.runtime.session import Session
+from engine.semantic.fit import NoLLM, heads_alone
 
 TREE = "bt_action_plus"
 
@@ -84,6 +89,23 @@ def test_uninformative_checks_are_not_asked_and_the_robot_asks_the_user():
     coin = {name: NodeFit(0.5, 40, 0.5, (0.4, 0.6), False, prompt_fingerprint(prompts, name))
             for name in ("ambiguity", "known_task", "physical_request")}
     s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
-    reply = s.send("mm, dunno, what do you reckon")
+    reply = s.send("mm, dunno, hard to say")
     assert reply.category == "fallback" and reply.llm_calls == 0
     assert "I can do these" in reply.text and "bacon and egg sandwich" in reply.text
+
+
+def test_a_change_the_planner_cannot_make_is_declined_with_its_reason():
+    with Session(TREE, "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:  # the offline default
+        reply = s.send("pancakes with jelly on top")
+    assert reply.category == "infeasible" and not reply.proposal and not reply.done
+    assert reply.text == ("I'm sorry, but I can't do that: none of my steps can add jelly (nor anything made "
+                          "from it). Would you like something else?")
+
+
+def test_more_of_an_item_a_step_uses_a_set_amount_of_goes_on_top():
+    from engine.domain.planner import apply_edit
+
+    plan = apply_edit(Edit("bean_and_cheese_quesadilla", scale={"cheese": 2.0}), load_domain("kitchen"))
+    assert "place_on_plate(cheese, 1)" in plan.steps and plan.steps[-1] == "serve()"
+    with pytest.raises(PlanError, match="always uses the same amount"):
+        apply_edit(Edit("bean_and_cheese_quesadilla", scale={"cheese": 0.5}), load_domain("kitchen"))

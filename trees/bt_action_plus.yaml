@@ -56,6 +56,7 @@ root:
       children:
         - {type: unset_key, name: forget last edit, key: edit}
         - {type: unset_key, name: forget last capability, key: capable}
+        - {type: unset_key, name: forget why the last edit failed, key: edit_errors}
         - {type: ground_request, name: ground in catalogue, output: grounding}
         - type: selector
           name: decide
@@ -171,6 +172,17 @@ subtrees:
                   endfor %}.
               - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
               - {type: await_user, name: wait after out of scope}
+          - type: sequence
+            name: asks what there is
+            children:
+              - {type: catalogue_guard, name: asks for options, decides: ambiguous, reading: options}
+              - type: say
+                name: offer every task
+                category: ambiguous
+                text: >-
+                  I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
+                  endfor %}. I can also change one of them for you. Which one would you like?
+              - {type: await_user, name: wait after offering}
           - {type: subtree, name: ask the user, ref: ask_the_user}
 
   ask_the_user:
@@ -270,7 +282,7 @@ subtrees:
         name: model names the edit
         children:
           - {type: plan_edit, name: plan named edit, prompt: extract_edit, edit: edit, output: plan,
-             errors: edit_errors}
+             errors: model_edit_errors}
           - {type: subtree, name: propose named edit, ref: propose_checked_plan}
       - type: sequence
         name: model writes the plan
@@ -291,10 +303,11 @@ subtrees:
           - {type: unset_key, name: discard plan, key: plan}
           - type: say
             name: say what could not be done
-            category: modification
+            category: infeasible
             text: >-
-              I tried, but I could not put together steps that work{% if plan_errors %}: {{ plan_errors[0]
-              }}{% endif %}. Would you like something else?
+              {% if edit_errors %}I'm sorry, but I can't do that: {{ edit_errors[0] | replace("_", " ") }}.{% else
+              %}I'm sorry, but I can't do that. I could not put together steps that work{% if plan_errors %}: {{
+              plan_errors[0] }}{% endif %}.{% endif %} Would you like something else?
           - {type: await_user, name: wait after giving up}
 
   # An edit from grounding: the planner writes the plan, the template explains it (no LLM call).

@@ -232,7 +232,7 @@ class Planner:
             raise PlanError(f"{old} cannot be swapped in {self.task.title}: every step that uses it needs it "
                             "as it is")
         if wanted is None:
-            raise PlanError(f"no action places {new} (nor anything made from it)")
+            raise PlanError(f"none of my steps can add {new} (nor anything made from it)")
         spots = [i for i, s in enumerate(steps) if (p := self.placement(s)) and p[0] == form]
         kept = [s for i, s in enumerate(steps) if i not in spots]
         return self._place(kept, wanted, self.placed(steps, form), spots[0],
@@ -270,7 +270,7 @@ class Planner:
             return self.set(steps, form, count if count is not None else self.amount(steps, form) + 1)
         wanted = self.placeable_form(item)
         if wanted is None:
-            raise PlanError(f"no action places {item} (nor anything made from it)")
+            raise PlanError(f"none of my steps can add {item} (nor anything made from it)")
         used = [self.domain.actions[s[0]] for s in reversed(steps) if self.placement(s)]
         return self._place(steps, wanted, count or 1, len(steps) - 1, used + self._placers_of(wanted))
 
@@ -289,7 +289,7 @@ class Planner:
                                     + steps[at:])
             except PlanError as exc:
                 errors.append(exc)
-        raise errors[0] if errors else PlanError(f"no action places {item}")
+        raise errors[0] if errors else PlanError(f"none of my steps can add {item}")
 
     def _defaults(self, action: Action, steps: list[PlanStep]) -> list[Arg]:
         """Arguments for a new step of ``action``: those of its last step in the plan (the same shelf, the
@@ -324,6 +324,8 @@ class Planner:
     def scale(self, steps: list[PlanStep], item: str, factor: float) -> list[PlanStep]:
         """The steps with the amount of ``item`` multiplied by ``factor``."""
         form = self.form(steps, item)
+        if form is None and factor > 1 and self.mentions(steps, item) and self.placeable_form(item):
+            return self.add(steps, item)  # a step uses a set amount of it: more goes on top ("extra X")
         if form is None:
             raise self._fixed(item) if self.mentions(steps, item) else PlanError(f"{self.task.title} has no {item}")
         return self.set(steps, form, round_count(self.amount(steps, form) * factor))

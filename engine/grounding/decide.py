@@ -11,7 +11,7 @@ from ..domain.edit import ALL, Edit
 from ..domain.simulation import item_limit
 from .lexicon import lexicon
 from .parse import Grounding
-from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
+from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, VAGUE, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -321,3 +321,16 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     if "have" in said and "day" in said and "bye" not in kinds:  # "have a good day": a goodbye
         kinds = tuple(k for k in (*kinds, "bye") if k != "okay")
     return kinds
+
+
+def asks_for_options(grounding: Grounding) -> bool:
+    """Whether a message that names no task asks what there is rather than for a thing: a word for any
+    thing or for a pick ("anything sweet?", "surprise me", "what would you recommend?") or a question about
+    what the robot does ("what can you do?", "what would you pick?"). Nothing it names is unknown or changed,
+    so the answer is to offer the known tasks."""
+    g = grounding
+    if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
+        return False
+    toks = [t for t in tokenize(g.text) if t not in PUNCT]
+    about_you = "what" in toks and "you" in toks[toks.index("what"):]
+    return about_you or any(t in VAGUE for t in toks)

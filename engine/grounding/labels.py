@@ -59,13 +59,20 @@ def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | Non
     if i >= ITEM_WORDS:
         return None
     best = None
+    after_determiner = i > 0 and (stems[i - 1] in DETERMINERS or stems[i - 1] in NUMBERS or stems[i - 1].isdigit())
     for p in lex.item_phrases:
         end = i + len(p.words)
         if end > len(stems) or any(j in taken for j in range(i, end)):
             continue
+        if len(p.words) == 1 and p.words[0] in FILLER and not after_determiner:
+            continue  # a name that is also a word of talk ("can") names the item only as a noun ("the can")
         scores = [similarity(stems[i + k], w) for k, w in enumerate(p.words)]
         if min(scores) >= 0.8 and (best is None or (len(p.words), sum(scores)) > best[0]):
             best = ((len(p.words), sum(scores)), p.ref, end)
+    if best is None and i + 1 < len(stems) and not {stems[i], stems[i + 1]} & lex.item_words:
+        joined = stems[i] + stems[i + 1]  # a name heard as two words ("mush rooms")
+        best = next((((1, 0.0), p.ref, i + 2) for p in lex.item_phrases if len(p.words) == 1 and len(joined) >= 6
+                     and similarity(joined, p.words[0]) >= 0.9), None)
     return ("item", best[1], best[2]) if best else None
 
 

@@ -56,7 +56,8 @@ NUMBERS = {w: n for n, w in enumerate(UNITS)} | {"thirty": 30, "forty": 40, "fif
                                                  "couple": 2, "pair": 2}
 MULTIPLIERS = {"hundred": 100, "thousand": 1000}
 # Edit words, longest first; the value is the operation (see _apply).
-OPS = {("hold", "the"): "remove", ("leave", "out"): "remove", ("leave", "off"): "remove", ("instead", "of"): "instead",
+OPS = {("with", "out"): "remove", ("heavy", "on"): "more", ("loads", "of"): "more", ("lots", "of"): "more",
+       ("hold", "the"): "remove", ("leave", "out"): "remove", ("leave", "off"): "remove", ("instead", "of"): "instead",
        ("rather", "than"): "instead", ("twice", "the"): "double", ("half", "the"): "half",
        ("topped", "with"): "add", ("without",): "remove", ("no",): "remove", ("hold",): "remove",
        ("minus",): "remove", ("skip",): "remove", ("except",): "remove", ("with",): "add", ("add",): "add",
@@ -158,7 +159,9 @@ def similarity(said: str, known: str) -> float:
         if longest <= 3:
             return 0.8 if known.startswith(said) and len(said) == longest - 1 >= 2 else 0.0
         steps = distance(said, known)
-        if steps <= (1 if longest <= 6 else 2):
+        if longest <= 4 and len(said) == len(known) and sound(said) != sound(known):
+            steps = 9  # one letter of a short word changed, and it sounds different: another word ("wife")
+        if steps <= (1 if longest <= 7 else 2):
             return 1.0 - 0.1 * steps
     if min(len(said), len(known)) >= 5 and len(sound(known)) >= 4 and sound(said) == sound(known):
         return 0.85

@@ -7,7 +7,7 @@ from py_trees.common import Status
 from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.actions import action_verbs, verb_forms
-from ..grounding.decide import social
+from ..grounding.decide import asks_for_options, social
 from ..grounding.lexicon import lexicon
 from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE
 from ..registry import Port
@@ -53,7 +53,8 @@ class GroundRequest(EngineBehaviour):
         self.write("output", {**grounding.as_dict(), "decision": decision.as_dict() if decision else None,
                               "lenient": lenient.as_dict() if lenient else None,
                               "named": named.as_dict() if named else None,
-                              "limits": limits.as_dict() if limits else None, "social": list(talk)})
+                              "limits": limits.as_dict() if limits else None, "social": list(talk),
+                              "options": Decision("ambiguous").as_dict() if asks_for_options(grounding) else None})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
@@ -110,12 +111,14 @@ def _previous_robot(conversation: Conversation) -> str | None:
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
       params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
-              "reading": {"enum": ["sure", "lenient", "named", "limits"], "default": "sure",
+              "reading": {"enum": ["sure", "lenient", "named", "limits", "options"], "default": "sure",
                           "description": "Grounding's sure decision; or its best reading despite doubts (to "
                                          "propose an edit once a check has found the request is a change); or "
                                          "that reading where it rests on the task the message names and no vague "
                                          "word (to propose before any check); or the best reading's change found "
-                                         "beyond the domain's limits or stock (infeasible, with why)."}},
+                                         "beyond the domain's limits or stock (infeasible, with why); or a "
+                                         "message asking what there is ('anything sweet?', 'what would you "
+                                         "pick?'), read as ambiguous with no candidates (to offer the tasks)."}},
       required=("decides",),
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "out", "The known task (clear, modification).", "task"),
@@ -127,8 +130,7 @@ class CatalogueGuard(EngineBehaviour):
     def run(self) -> Status:
         """SUCCESS, writing the task, edit, candidates and reason, when the decision is ``decides``."""
         wanted = self.params["decides"]
-        reading = {"lenient": "lenient", "named": "named", "limits": "limits"}.get(self.params.get("reading", ""),
-                                                                                   "decision")
+        reading = self.params.get("reading", "sure").replace("sure", "decision")
         decision = (self.read("grounding") or {}).get(reading)
         if not decision or decision["category"] != wanted:
             self.runtime.note(self, decides=wanted, decision=decision["category"] if decision else None)

@@ -87,7 +87,10 @@ def referent(text: str, previous: str | None, domain) -> str | None | bool:
     kind = read_intent(text).kind
     if g.tasks or g.items or g.changes or g.quantities or g.heads or g.partial or kind not in ("accept", "reject"):
         return False
-    if kind == "reject" or not previous or "?" not in previous:
+    questions = [q for q in re.split(r"(?<=[.!?])\s+", previous or "") if q.rstrip().endswith("?")]
+    if kind == "reject" or not questions:
         return None  # a "yes" answers a question; after a statement it refers to nothing
-    named = {m.task for m in ground(previous, domain, offered=[]).tasks}
+    # the task the question itself names ("Just to be sure: would you like the X?"), not one a statement
+    # before it named ("X always uses ...; would you like something else?")
+    named = {m.task for m in ground(" ".join(questions), domain, offered=[]).tasks}
     return next(iter(named)) if len(named) == 1 else None
