@@ -355,6 +355,20 @@ def test_the_default_robot_answers_thanks_and_goodbye_without_listing_or_guessin
     assert bye.text == "You're welcome! Goodbye, see you soon!"
 
 
+@pytest.mark.parametrize("text, removed", [
+    ("Just plain pancakes, please.", ["maple_syrup", "berries"]),  # what is only put on the plate as it is
+    ("a plain quesadilla", None),  # nothing is put on as it is: the task itself
+    ("plain pancakes with berries", ["maple_syrup"]),  # what the message names stays
+])
+def test_plain_leaves_out_what_the_task_only_puts_on(text, removed):
+    d = load_domain("kitchen")
+    reading = decide(ground(text, d), d, lenient=True)
+    if removed is None:
+        assert reading is None or reading.edit is None or not reading.edit.remove
+    else:
+        assert reading.category == "modification" and list(reading.edit.remove) == removed
+
+
 def test_a_social_phrase_is_not_declined_as_a_thing_to_make():
     from engine.runtime.session import Session
     from engine.semantic.fit import NoLLM
@@ -416,7 +430,7 @@ def test_yes_after_a_decline_takes_no_task_that_a_statement_named():
 
 @pytest.mark.parametrize("text, asks", [
     ("So what can you actually do?", True), ("Do you do anything vegetarian?", True),
-    ("Surprise me with something nice.", True), ("What would you pick?", True),
+    ("Surprise me with something nice.", True), ("What would you pick?", True), ("What are my options?", True),
     ("What's your favourite room in the house?", False), ("Do you take card?", False),
     ("How do you make a quesadilla?", False),  # names a task: not a question about what there is
     ("Can you wash my car?", False),  # asks for a thing the domain lacks

@@ -41,16 +41,25 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     said = set(stems)
     out: list[PlanStep] = []
     skipped = {at for at, _ in _negated(toks)}
+    verbs = action_verbs(domain)
+    heard = [at for at, word in enumerate(stems) if any(verb_forms(word) & v for v in verbs.values())]
     for at, word in enumerate(stems):
         forms = verb_forms(word)
-        for name, verbs in action_verbs(domain).items():
-            if at in skipped or not forms & verbs:
+        for name, names in verbs.items():
+            if at in skipped or not forms & names:
                 continue
             action = domain.actions[name]
             later = [item for start, item in grounding.places if start > at]
             step = _bind(action, later, counts, domain, said)
-            if step is not None and step not in out:
-                out.append(step)
+            if step is None:
+                continue
+            out += [step] if step not in out else []
+            if len([p for p in action.params if p.type == "item"]) == 1:  # "wipe the table and the desk"
+                until = next((k for k in heard if k > at), len(toks))
+                for start, item in grounding.places:
+                    more = _bind(action, [item], counts, domain, said) if at < start < until else None
+                    if more is not None and more not in out:
+                        out.append(more)
     return out
 
 

@@ -8,10 +8,11 @@ from typing import Any
 
 from ..domain import Domain, Task, resolve_item_ref
 from ..domain.edit import ALL, Edit
+from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import lexicon
 from .parse import Grounding
-from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, VAGUE, stem, tokenize
+from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -76,7 +77,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
             g = Grounding(**{**g.__dict__, "changes": changes})
     if tasks and lenient:
         g = Grounding(**{**g.__dict__, "changes": (*g.changes, *_unplaced(g, tasks[0], domain),
-                                                  *_just_so_many(g, tasks[0], domain))})
+                                                  *_just_so_many(g, tasks[0], domain), *_plain(g, tasks[0], domain))})
     if tasks:
         edit = _edit(tasks[0], g.changes, domain, lenient)
         if edit is None:
@@ -155,6 +156,21 @@ def _just_so_many(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
             main = _main_item(domain.tasks[task_id], domain)
             return [{"op": "add", "item": main, "count": number}] if main else []
     return []
+
+
+def _plain(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
+    """ "Plain X": the task without what it only puts on or beside its result: the items its placing steps
+    (those told which item to place) place as they are, made by no step of the task, and not named in the
+    message ("plain X with Y" keeps Y)."""
+    if "plain" not in tokenize(g.text) or g.items or g.changes:
+        return []
+    task = domain.tasks[task_id]
+    made = {i for step in task.steps for i, v in domain.actions[step.action].bind(step.args)[1].items() if v > 0}
+    placed = [spot.placed(step.args) for step in task.steps
+              if (spot := placing(domain.actions[step.action])) and spot.item is not None]
+    said = {stem(t) for t in tokenize(g.text)}
+    kept = {item for item in placed if {stem(w) for w in item.split("_")} <= said}  # "plain X with Y"
+    return [{"op": "remove", "item": item} for item in dict.fromkeys(placed) if item not in made | kept]
 
 
 def _main_item(task: Task, domain: Domain) -> str | None:
@@ -323,14 +339,19 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     return kinds
 
 
+# Words that ask what there is: any thing, a pick, the choices ("your favourite colour" is small talk)
+ASKING = {"something", "anything", "whatever", "surprise", "recommend", "suggest", "option", "options", "choice",
+          "choices", "alternative", "alternatives", "menu"}
+
+
 def asks_for_options(grounding: Grounding) -> bool:
     """Whether a message that names no task asks what there is rather than for a thing: a word for any
     thing or for a pick ("anything sweet?", "surprise me", "what would you recommend?") or a question about
-    what the robot does ("what can you do?", "what would you pick?"). Nothing it names is unknown or changed,
-    so the answer is to offer the known tasks."""
+    what the robot does ("what can you do?", "what would you pick?", "what are my options?"). Nothing it
+    names is unknown or changed, so the answer is to offer the known tasks."""
     g = grounding
     if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
         return False
     toks = [t for t in tokenize(g.text) if t not in PUNCT]
     about_you = "what" in toks and "you" in toks[toks.index("what"):]
-    return about_you or any(t in VAGUE for t in toks)
+    return about_you or any(t in ASKING for t in toks)

@@ -139,7 +139,7 @@ def _match(phrase: Phrase, stems: list[str], lex: Lexicon) -> _Match | None:
                                missing=missing, weight=total)
             if missing:
                 candidate = _noisy(phrase, found, stems, lex, candidate)
-            elif any(_unknown_word(stems[j], lex) for j in extras):
+            elif any(unknown_word(stems[j], lex) for j in extras):
                 continue  # "tea with mint and milk" is not "tea with milk"
             if best is None or candidate.key() > best.key():
                 best = candidate
@@ -192,7 +192,7 @@ def _noisy(phrase: Phrase, found: dict, stems: list[str], lex: Lexicon, match: _
 def _noise_run(stems: list[str], match: _Match, lex: Lexicon) -> list[int]:
     """Unknown words inside the match or right next to it (through glue words)."""
     def unknown(j: int) -> bool:
-        return _unknown_word(stems[j], lex)
+        return unknown_word(stems[j], lex)
 
     inside = [j for j in range(match.start, match.end) if j not in match.positions and unknown(j)]
     if inside:
@@ -210,7 +210,8 @@ def _noise_run(stems: list[str], match: _Match, lex: Lexicon) -> list[int]:
     return []
 
 
-def _unknown_word(word: str, lex: Lexicon) -> bool:
+def unknown_word(word: str, lex: Lexicon) -> bool:
+    """Whether a (stemmed) word is none of the domain's words nor a grammatical one."""
     return word.isalpha() and word not in FILLER and word not in OPS_WORDS and word not in lex.item_words \
         and word not in lex.task_words and word not in lex.vocabulary and word not in NUMBERS \
         and word not in WH | NEGATIONS | VAGUE | lex.verbs | lex.names and word not in ORDINALS

@@ -17,7 +17,8 @@ import numpy as np
 
 from ..domain import Domain, Task
 from ..grounding import decide, ground, lexicon, stem, tokenize
-from ..grounding.words import AUX_QUESTION, FILLER, GLUE, TALK, VAGUE, WH
+from ..grounding.lexicon import unknown_word
+from ..grounding.words import AUX_QUESTION, DETERMINERS, FILLER, GLUE, TALK, VAGUE, WH
 from .encoder import Encoder
 from .intent import read_intent
 
@@ -31,7 +32,7 @@ SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", 
            *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
            "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
            "accept_share", "items_outside_task", "talk", "social", "about_you",
-           *(f"reads_as_{d}" for d in DECISIONS))
+           *(f"reads_as_{d}" for d in DECISIONS), "unknown_nouns")
 
 
 def task_text(task: Task) -> str:
@@ -105,7 +106,24 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             math.log1p(len(words)) / 3, *intent.features(), count(len(outside)),
             count(sum(t in TALK for t in words)), count(sum(t in SOCIAL for t in words)),
             count(sum(t in ("you", "your", "yourself") for t in words)),
-            *(float(reading is not None and reading.category == d) for d in DECISIONS)]
+            *(float(reading is not None and reading.category == d) for d in DECISIONS),
+            count(len(unknown_nouns(toks, domain)))]
+
+
+def unknown_nouns(toks: list[str], domain: Domain) -> list[str]:
+    """Words the domain cannot place right after a determiner ("the dog", "my work shirts", "this croissant",
+    one known or unknown word between): things named that the catalogue lacks, or words of a need ("my
+    stomach"). Evidence for the heads, never a decision on its own."""
+    lex = lexicon(domain)
+    out = []
+    for i, word in enumerate(toks):
+        if word not in DETERMINERS:
+            continue
+        for k in (i + 1, i + 2):
+            if k < len(toks) and toks[k].isalpha() and unknown_word(stem(toks[k]), lex):
+                out.append(toks[k])
+                break
+    return out
 
 
 def featurize(situations: list[Situation], domain: Domain, encoder: Encoder) -> np.ndarray:
