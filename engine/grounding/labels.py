@@ -72,7 +72,7 @@ def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | Non
     if best is None and i + 1 < len(stems) and not {stems[i], stems[i + 1]} & lex.item_words:
         joined = stems[i] + stems[i + 1]  # a name heard as two words ("mush rooms")
         best = next((((1, 0.0), p.ref, i + 2) for p in lex.item_phrases if len(p.words) == 1 and len(joined) >= 6
-                     and similarity(joined, p.words[0]) >= 0.9), None)
+                     and p.words[0][0] == joined[0] and similarity(joined, p.words[0]) >= 0.9), None)
     return ("item", best[1], best[2]) if best else None
 
 
