@@ -109,3 +109,14 @@ def test_more_of_an_item_a_step_uses_a_set_amount_of_goes_on_top():
     assert "place_on_plate(cheese, 1)" in plan.steps and plan.steps[-1] == "serve()"
     with pytest.raises(PlanError, match="always uses the same amount"):
         apply_edit(Edit("bean_and_cheese_quesadilla", scale={"cheese": 0.5}), load_domain("kitchen"))
+
+
+def test_tasks_named_in_part_are_offered_when_no_plan_can_be_made():
+    """A request the checks call a change but that no plan settles, naming two tasks in part: they are offered
+    (it was declined)."""
+    script = {**TO_GENERATION, "*plan_named_edit": "not json", "*generate_plan": [BROKEN] * 6}
+    s = session(script)
+    reply = s.send("the mushroom one or the rice one")
+    assert reply.category == "ambiguous" and s.blackboard_values().get("plan") is None, reply.text
+    assert "grilled tomato and mushroom bruschetta" in reply.text and "vegetable stir fry with rice" in reply.text
+    assert "bacon and egg sandwich" not in reply.text  # only what it named, not the whole catalogue

@@ -298,6 +298,13 @@ subtrees:
                   - {type: validate_plan, name: check new plan, plan: draft, errors: plan_errors, output: plan}
           - {type: subtree, name: propose written plan, ref: propose_checked_plan}
       - type: sequence
+        name: names tasks in part
+        children:
+          - {type: catalogue_guard, name: tasks named in part, decides: ambiguous, reading: in_part,
+             candidates: candidates}
+          - {type: unset_key, name: drop unsettled plan, key: plan}
+          - {type: subtree, name: offer tasks named in part, ref: bt_action.yaml#offer_candidates}
+      - type: sequence
         name: give up
         children:
           - {type: unset_key, name: discard plan, key: plan}

@@ -54,7 +54,8 @@ class GroundRequest(EngineBehaviour):
                               "lenient": lenient.as_dict() if lenient else None,
                               "named": named.as_dict() if named else None,
                               "limits": limits.as_dict() if limits else None, "social": list(talk),
-                              "options": Decision("ambiguous").as_dict() if asks_for_options(grounding) else None})
+                              "options": Decision("ambiguous").as_dict() if asks_for_options(grounding) else None,
+                              "in_part": _named_in_part(grounding)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
@@ -68,6 +69,15 @@ def _names_its_task(grounding, decision: Decision, domain) -> bool:
     vague = VAGUE | lexicon(domain).vague
     return decision.task in {m.task for m in grounding.tasks} and \
         not any(t in vague or stem(t) in vague for t in tokenize(grounding.text))
+
+
+def _named_in_part(grounding) -> dict | None:
+    """Ambiguous among the tasks a message names only in part ("the beans or the pan cake"), when it names two
+    to four of them and no task in full: the candidates to offer once no plan or check settled it."""
+    tasks = list(dict.fromkeys([*grounding.partial, *grounding.heads]))
+    if grounding.tasks or not 2 <= len(tasks) <= 4:
+        return None
+    return Decision("ambiguous", candidates=tuple(tasks)).as_dict()
 
 
 def _beyond_limits(decision: Decision | None, domain) -> Decision | None:
@@ -111,14 +121,16 @@ def _previous_robot(conversation: Conversation) -> str | None:
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
       params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
-              "reading": {"enum": ["sure", "lenient", "named", "limits", "options"], "default": "sure",
+              "reading": {"enum": ["sure", "lenient", "named", "limits", "options", "in_part"], "default": "sure",
                           "description": "Grounding's sure decision; or its best reading despite doubts (to "
                                          "propose an edit once a check has found the request is a change); or "
                                          "that reading where it rests on the task the message names and no vague "
                                          "word (to propose before any check); or the best reading's change found "
                                          "beyond the domain's limits or stock (infeasible, with why); or a "
                                          "message asking what there is ('anything sweet?', 'what would you "
-                                         "pick?'), read as ambiguous with no candidates (to offer the tasks)."}},
+                                         "pick?'), read as ambiguous with no candidates (to offer the tasks); or "
+                                         "the two to four tasks a message names only in part, as candidates "
+                                         "(ambiguous; to offer them once nothing else settled the request)."}},
       required=("decides",),
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "out", "The known task (clear, modification).", "task"),
