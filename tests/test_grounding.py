@@ -85,6 +85,8 @@ def test_vague_words_are_unique_non_empty_strings(tmp_path, words):
     ("barista", "A mocha, it is freezing out there.", ("clear", "mocha")),
     ("barista", "A flat white, in a paper cup", None),
     ("barista", "A latte, the milk is off", None),
+    # before the request, a clause about the thing the task acts on gives its reason
+    ("household", "The worktops are sticky, wipe the counters please.", ("clear", "wipe_the_kitchen_counters")),
     ("household", "We have finished our meal, clear the table please.", ("clear", "clear_the_dining_table")),
     ("household", "My back's aching, help me out.", None),  # "my back": no thing asked for, so none declined
     # an item's synonym that is also a word of talk ("can" of the watering can) names it only as a noun

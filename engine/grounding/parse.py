@@ -396,6 +396,7 @@ def _statements(labels: list[Label]) -> set[int]:
     not a part of it."""
     out: set[int] = set()
     clause: list[int] = []
+    first_task = next((k for k, lab in enumerate(labels) if lab.kind == "task"), len(labels))
     for i, lab in enumerate([*labels, None]):
         if lab is not None and lab.kind != "punct":
             clause.append(i)
@@ -403,7 +404,10 @@ def _statements(labels: list[Label]) -> set[int]:
         kinds = {labels[k].kind for k in clause}
         words = {labels[k].word for k in clause}
         perfect = any(_perfect(labels[k].word, labels[k + 1].word) for k in clause[:-1])
-        if (words & BE or perfect) and not kinds & {"task", "item", "qty", "op", "neg", "ref", "wh", "conj"}:
+        ruled_out = {"task", "qty", "op", "neg", "ref", "wh", "conj"}
+        if not clause or clause[-1] > first_task:
+            ruled_out.add("item")  # a thing said after the request may change it ("a latte, the milk is off")
+        if (words & BE or perfect) and not kinds & ruled_out:
             out.update(clause)
         clause = []
     return out

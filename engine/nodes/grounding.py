@@ -72,7 +72,7 @@ def _names_its_task(grounding, decision: Decision, domain) -> bool:
 
 
 def _named_in_part(grounding) -> dict | None:
-    """Ambiguous among the tasks a message names only in part ("the beans or the pan cake"), when it names two
+    """Ambiguous among the tasks a message names only in part ("the X one or the Y one"), when it names two
     to four of them and no task in full: the candidates to offer once no plan or check settled it."""
     tasks = list(dict.fromkeys([*grounding.partial, *grounding.heads]))
     if grounding.tasks or not 2 <= len(tasks) <= 4:
