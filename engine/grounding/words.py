@@ -12,7 +12,7 @@ ARTICLES = {"a", "an", "some", "any", "another"}  # "a kite (please)": a thing a
 DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "that", "these", "those", "more"}
 FILLER = {
     "please", "pls", "plz", "thanks", "thank", "thx", "cheers", "hi", "hello", "hey", "ok", "okay", "so", "well",
-    "um", "uhm", "uh", "er", "erm", "hmm", "oh", "ah", "yes", "yeah", "yep", "sure", "right", "now", "today",
+    "um", "uhm", "uh", "er", "erm", "hmm", "hm", "mm", "mmm", "oh", "ah", "yes", "yeah", "yep", "sure", "right", "now", "today",
     "tonight", "then", "also", "too", "again", "just", "really", "actually", "maybe", "perhaps", "quickly", "soon",
     "kindly", "i", "you", "we", "it", "its", "me", "us", "myself", "can", "could", "would", "will", "shall",
     "should", "may", "might", "do", "does", "be", "is", "am", "are", "was", "been", "have", "has", "had", "get",
