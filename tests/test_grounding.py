@@ -391,6 +391,19 @@ def test_no_when_nothing_is_proposed_asks_what_instead():
     assert answer.text.startswith("All right. What would you like instead? I can do these:")
 
 
+def test_the_tasks_are_not_listed_twice_in_a_row():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM
+
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=None) as s:
+        s.situate([("user", "Can you repaint the kitchen walls?"),
+                   ("robot", "I'm sorry, but I can't do that. I can do these: bacon and egg sandwich.")])
+        answer = s.send("no")
+        again = s.send("hello")
+    assert answer.category == "fallback" and answer.text == "All right. What would you like instead?"
+    assert again.text.startswith("Hello! What can I do for you? I can do these:")  # not listed just before
+
+
 def test_a_grounded_decline_and_an_executed_change_read_as_sentences():
     from engine.runtime.session import Session
     from engine.semantic.fit import NoLLM

@@ -13,7 +13,7 @@ from .prompts import template_error, variables
 from .source import pointer_join
 from .spec import NodeSpec, TreeSpec
 
-GLOBAL_VARS = ("history", "user_input", "domain")
+GLOBAL_VARS = ("history", "user_input", "previous_robot", "domain")
 
 
 def check_tree(tree: TreeSpec, registry: NodeRegistry) -> list[ConfigError]:

@@ -129,9 +129,11 @@ class Runtime:
         self.shown: list[str] | None = None  # the steps of the plan the user was shown and may now accept
 
     def variables(self, node: Any, extra: dict[str, Any] | None = None) -> dict[str, Any]:
-        """Template variables: history, user_input, domain, every blackboard key, and the node's extras."""
+        """Template variables: history, user_input, previous_robot, domain, every blackboard key, and the node's
+        extras."""
         owner = self._owner
         values = {"history": history_text(owner.history), "user_input": owner.last_user_input,
+                  "previous_robot": self.conversation().previous_robot or "",
                   "domain": owner.domain_context, **owner.blackboard_values()}
         values.update({name: None for name in node.manifest.template_vars})
         values.update(extra or {})
