@@ -142,7 +142,8 @@ class CatalogueGuard(EngineBehaviour):
     def run(self) -> Status:
         """SUCCESS, writing the task, edit, candidates and reason, when the decision is ``decides``."""
         wanted = self.params["decides"]
-        reading = self.params.get("reading", "sure").replace("sure", "decision")
+        reading = self.params.get("reading", "sure")
+        reading = "decision" if reading == "sure" else reading  # the blackboard's key of the sure decision
         decision = (self.read("grounding") or {}).get(reading)
         if not decision or decision["category"] != wanted:
             self.runtime.note(self, decides=wanted, decision=decision["category"] if decision else None)
