@@ -3,6 +3,7 @@
 import math
 import random
 import re
+import zlib
 
 import pytest
 import yaml
@@ -129,7 +130,8 @@ def scripted_model():
         return yes(0.45 if _latest(messages).startswith("vague") else 0.35)
 
     def capability(messages):
-        return yes(0.4 + (hash(_latest(messages)) % 7) / 100)  # unrelated to the label
+        # unrelated to the label; crc32, not hash(), whose value changes from run to run (PYTHONHASHSEED)
+        return yes(0.4 + (zlib.crc32(_latest(messages).encode()) % 7) / 100)
 
     def agrees(messages):
         n = int(_latest(messages).split()[-1])

@@ -444,16 +444,18 @@ def test_yes_after_a_decline_takes_no_task_that_a_statement_named():
 
 
 @pytest.mark.parametrize("text, asks", [
-    ("So what can you actually do?", True), ("Do you do anything vegetarian?", True),
-    ("Surprise me with something nice.", True), ("What would you pick?", True), ("What are my options?", True),
-    ("What's your favourite room in the house?", False), ("Do you take card?", False),
-    ("How do you make a quesadilla?", False),  # names a task: not a question about what there is
-    ("Can you wash my car?", False),  # asks for a thing the domain lacks
+    ("So what can you actually do?", "catalogue"), ("What are my options?", "catalogue"),
+    ("What have you got?", "catalogue"),
+    ("Do you do anything vegetarian?", "pick"), ("Surprise me with something nice.", "pick"),
+    ("What would you pick?", "pick"),
+    ("What's your favourite room in the house?", None), ("Do you take card?", None),
+    ("How do you make a quesadilla?", None),  # names a task: not a question about what there is
+    ("Can you wash my car?", None),  # asks for a thing the domain lacks
 ])
 def test_a_question_about_what_there_is_asks_for_options(text, asks):
     from engine.grounding.decide import asks_for_options
 
-    assert asks_for_options(ground(text, KITCHEN)) is asks
+    assert asks_for_options(ground(text, KITCHEN)) == asks
 
 
 def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():
@@ -463,4 +465,5 @@ def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():
     with Session("bt_action_plus", "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:
         reply = s.send("So what can you actually do?")
     assert reply.category == "ambiguous" and not reply.done and not reply.calls
-    assert "Which one would you like" in reply.text  # an offer of tasks (the heads' likeliest, or every one)
+    titles = [t.title for t in s.domain.tasks.values()]
+    assert all(t in reply.text for t in titles) and reply.text.endswith("Which one would you like?")

@@ -120,3 +120,13 @@ def test_tasks_named_in_part_are_offered_when_no_plan_can_be_made():
     assert reply.category == "ambiguous" and s.blackboard_values().get("plan") is None, reply.text
     assert "grilled tomato and mushroom bruschetta" in reply.text and "vegetable stir fry with rice" in reply.text
     assert "bacon and egg sandwich" not in reply.text  # only what it named, not the whole catalogue
+
+
+def test_a_request_for_a_pick_is_an_offer_when_no_check_settles_it():
+    prompts = load_tree("trees/bt_action_plus.yaml").prompts
+    coin = {name: NodeFit(0.5, 40, 0.5, (0.4, 0.6), False, prompt_fingerprint(prompts, name))
+            for name in ("ambiguity", "known_task", "physical_request")}
+    s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
+    reply = s.send("hmm, what would you suggest")
+    assert reply.category == "ambiguous" and reply.llm_calls == 0, reply.text
+    assert reply.text.startswith("I can do these: bacon and egg sandwich") and "I'm not sure" not in reply.text

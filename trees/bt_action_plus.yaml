@@ -101,6 +101,17 @@ root:
                     domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{% endfor %}.{% endif %}{% endif %}
                 - {type: await_user, name: wait after small talk}
             - type: sequence
+              name: asks what there is
+              children:
+                - {type: catalogue_guard, name: asks for the choices, decides: ambiguous, reading: catalogue}
+                - type: say
+                  name: offer every task
+                  category: ambiguous
+                  text: >-
+                    I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif
+                    %}{% endfor %}. I can also change one of them for you. Which one would you like?
+                - {type: await_user, name: wait after offering}
+            - type: sequence
               name: grounded actions
               children:
                 - {type: compose_plan, name: names actions on known things, output: plan, sure: true}
@@ -173,16 +184,16 @@ subtrees:
               - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
               - {type: await_user, name: wait after out of scope}
           - type: sequence
-            name: asks what there is
+            name: asks for a pick
             children:
-              - {type: catalogue_guard, name: asks for options, decides: ambiguous, reading: options}
+              - {type: catalogue_guard, name: asks what to pick, decides: ambiguous, reading: pick}
               - type: say
-                name: offer every task
+                name: offer tasks to pick from
                 category: ambiguous
                 text: >-
                   I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
-                  endfor %}. I can also change one of them for you. Which one would you like?
-              - {type: await_user, name: wait after offering}
+                  endfor %}. Which one would you like?
+              - {type: await_user, name: wait after offering a pick}
           - {type: subtree, name: ask the user, ref: ask_the_user}
 
   ask_the_user:

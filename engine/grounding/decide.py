@@ -339,19 +339,22 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     return kinds
 
 
-# Words that ask what there is: any thing, a pick, the choices ("your favourite colour" is small talk)
-ASKING = {"something", "anything", "whatever", "surprise", "recommend", "suggest", "option", "options", "choice",
-          "choices", "alternative", "alternatives", "menu"}
+# Words that ask for the choices there are, and for a pick among them ("your favourite colour" is small talk)
+CHOICES = {"option", "options", "choice", "choices", "alternative", "alternatives", "menu"}
+PICKING = {"something", "anything", "whatever", "surprise", "recommend", "suggest"}
+OFFERING = {"do", "make", "offer", "have", "serve", "got"}  # "what can you do?", "what have you got?"
 
 
-def asks_for_options(grounding: Grounding) -> bool:
-    """Whether a message that names no task asks what there is rather than for a thing: a word for any
-    thing or for a pick ("anything sweet?", "surprise me", "what would you recommend?") or a question about
-    what the robot does ("what can you do?", "what would you pick?", "what are my options?"). Nothing it
-    names is unknown or changed, so the answer is to offer the known tasks."""
+def asks_for_options(grounding: Grounding) -> str | None:
+    """What a message that names no task asks for, when it asks what there is rather than for a thing:
+    ``"catalogue"`` for the choices themselves ("what can you do?", "what are my options?"), ``"pick"`` for
+    one of them ("anything sweet?", "surprise me", "what would you recommend?"); else None. Nothing it names
+    is unknown or changed, so the answer is to offer known tasks."""
     g = grounding
     if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
-        return False
+        return None
     toks = [t for t in tokenize(g.text) if t not in PUNCT]
-    about_you = "what" in toks and "you" in toks[toks.index("what"):]
-    return about_you or any(t in ASKING for t in toks)
+    after = toks[toks.index("what"):] if "what" in toks else []
+    if any(t in CHOICES for t in toks) or "you" in after and any(t in OFFERING for t in after):
+        return "catalogue"
+    return "pick" if "you" in after or any(t in PICKING for t in toks) else None

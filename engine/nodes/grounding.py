@@ -39,7 +39,7 @@ class GroundRequest(EngineBehaviour):
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
         previous = _previous_robot(conversation)
         grounding = ground(conversation.user_input, domain, offered=ids, previous=previous)
-        talk = social(grounding, domain)
+        talk, asks = social(grounding, domain), asks_for_options(grounding)
         decision = decide(grounding, domain)
         if talk and decision is not None and decision.category == "infeasible":
             decision = None  # "have a good day" asks for no day to be made
@@ -54,7 +54,8 @@ class GroundRequest(EngineBehaviour):
                               "lenient": lenient.as_dict() if lenient else None,
                               "named": named.as_dict() if named else None,
                               "limits": limits.as_dict() if limits else None, "social": list(talk),
-                              "options": Decision("ambiguous").as_dict() if asks_for_options(grounding) else None,
+                              **{reading: Decision("ambiguous").as_dict() if asks == reading else None
+                                 for reading in ("catalogue", "pick")},
                               "in_part": _named_in_part(grounding)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
@@ -121,14 +122,16 @@ def _previous_robot(conversation: Conversation) -> str | None:
       "Succeed when catalogue grounding decided the given category (no LLM call), writing what goes with it; "
       "fail otherwise, also when grounding was unsure.",
       params={"decides": {"enum": DECIDES, "description": "The category this guard lets through."},
-              "reading": {"enum": ["sure", "lenient", "named", "limits", "options", "in_part"], "default": "sure",
+              "reading": {"enum": ["sure", "lenient", "named", "limits", "catalogue", "pick", "in_part"],
+                          "default": "sure",
                           "description": "Grounding's sure decision; or its best reading despite doubts (to "
                                          "propose an edit once a check has found the request is a change); or "
                                          "that reading where it rests on the task the message names and no vague "
                                          "word (to propose before any check); or the best reading's change found "
                                          "beyond the domain's limits or stock (infeasible, with why); or a "
-                                         "message asking what there is ('anything sweet?', 'what would you "
-                                         "pick?'), read as ambiguous with no candidates (to offer the tasks); or "
+                                         "message asking for the choices ('what can you do?'; catalogue) or "
+                                         "for a pick among them ('anything sweet?', 'what would you "
+                                         "suggest?'; pick), read as ambiguous with no candidates; or "
                                          "the two to four tasks a message names only in part, as candidates "
                                          "(ambiguous; to offer them once nothing else settled the request)."}},
       required=("decides",),
