@@ -257,7 +257,7 @@ def test_ambiguous_offers_the_candidates_and_an_option_picks_one(tmp_path, offer
 
 def test_unsure_grounding_lets_the_rest_of_the_tree_decide(tmp_path):
     s, executor = grounded_session(tmp_path)
-    reply = s.send("hello, how are you?")
+    reply = s.send("hello, how are the pancakes today?")  # a question about a task: grounding is unsure
     assert (reply.category, reply.text) == ("fallback", "Let me think about that.") and not executor.runs
     assert s.blackboard_values()["grounding"]["decision"] is None
     assert {g["decision"] for g in _notes(reply, "catalogue_guard")} == {None}
@@ -456,6 +456,30 @@ def test_a_question_about_what_there_is_asks_for_options(text, asks):
     from engine.grounding.decide import asks_for_options
 
     assert asks_for_options(ground(text, KITCHEN)) == asks
+
+
+@pytest.mark.parametrize("domain, text, other", [
+    ("barista", "Do you take card?", True), ("barista", "Where are the toilets?", True),
+    ("barista", "What's good here?", False),  # asks for a pick
+    ("barista", "Do you have oat milk?", False),  # names an item
+    ("barista", "How much is a latte?", False),  # names a task
+    ("kitchen", "Can you walk the dog?", False),  # a request, not a question about something else
+])
+def test_a_question_about_something_else_is_small_talk(domain, text, other):
+    from engine.grounding.decide import asks_about_something_else
+
+    d = load_domain(domain)
+    assert asks_about_something_else(ground(text, d), d) is other
+
+
+def test_the_offline_default_answers_a_question_about_something_else_without_offering_tasks():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "barista", NoLLM(), calibration=heads_alone("barista")) as s:
+        reply = s.send("Where are the toilets?")
+    assert reply.category == "fallback" and not reply.done and not reply.calls
+    assert reply.text.startswith("I'm afraid I can't help with that. I can do these: espresso")
 
 
 def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():

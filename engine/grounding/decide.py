@@ -12,7 +12,7 @@ from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import lexicon
 from .parse import Grounding
-from .words import FILLER, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
+from .words import FILLER, GLUE, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -358,3 +358,26 @@ def asks_for_options(grounding: Grounding) -> str | None:
     if any(t in CHOICES for t in toks) or "you" in after and any(t in OFFERING for t in after):
         return "catalogue"
     return "pick" if "you" in after or any(t in PICKING for t in toks) else None
+
+
+RECOMMENDING = {"good", "best", "popular", "most", "favourite", "favorite", "nice", "tasty", "special"}
+
+
+def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
+    """A question that names nothing of the domain and asks for nothing ("where are the toilets?", "do you
+    take card?", "how long have you worked here?"): it opens with a question word or "do/is/are ..." (not
+    "can you ..."), and grounding found no task, item, change or thing asked for, nor a word of the
+    domain's vocabulary or a word that asks what there is."""
+    g = grounding
+    if g.tasks or g.heads or g.partial or g.items or g.changes or g.unknown or g.quantities or asks_for_options(g):
+        return False
+    toks = [t for t in tokenize(g.text) if t not in PUNCT]
+    words = [t for t in toks if t not in FILLER or t in ("do", "does", "did", "is", "are", "was", "were")]
+    if not words or words[0] not in ("what", "where", "when", "who", "why", "how", "do", "does", "did", "is",
+                                     "are", "was", "were"):
+        return False
+    if any(t in RECOMMENDING for t in toks):
+        return False  # "what's good here?", "what do most people order?": asking for a pick after all
+    lex = lexicon(domain)
+    known = lex.item_words | lex.task_words | lex.vocabulary | lex.verbs
+    return not any(stem(t) in known for t in toks if t not in FILLER and t not in GLUE)

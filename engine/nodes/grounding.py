@@ -7,7 +7,7 @@ from py_trees.common import Status
 from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.actions import action_verbs, verb_forms
-from ..grounding.decide import asks_for_options, social
+from ..grounding.decide import asks_about_something_else, asks_for_options, social
 from ..grounding.lexicon import lexicon
 from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE
 from ..registry import Port
@@ -44,7 +44,7 @@ class GroundRequest(EngineBehaviour):
         if talk and decision is not None and decision.category == "infeasible":
             decision = None  # "have a good day" asks for no day to be made
         decision = decision or _answer(conversation.user_input, previous, domain) or \
-            (Decision("fallback") if talk else None)
+            (Decision("fallback") if talk or asks_about_something_else(grounding, domain) else None)
         decision = _beyond_limits(decision, domain)
         lenient = decision or decide(grounding, domain, lenient=True)
         beyond = _beyond_limits(lenient, domain) if lenient is not decision else lenient  # the sure one is checked
