@@ -84,11 +84,16 @@ def test_after_the_last_attempt_the_robot_says_what_could_not_be_done():
     assert sum(c.node.endswith("generate_plan") for c in reply.calls) == 3
 
 
-def test_uninformative_checks_are_not_asked_and_the_robot_asks_the_user():
+def uninformative_session():
+    """A session whose model calibration found no signal on the first checks: none of them is asked."""
     prompts = load_tree("trees/bt_action_plus.yaml").prompts
     coin = {name: NodeFit(0.5, 40, 0.5, (0.4, 0.6), False, prompt_fingerprint(prompts, name))
             for name in ("ambiguity", "known_task", "physical_request")}
-    s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
+    return session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
+
+
+def test_uninformative_checks_are_not_asked_and_the_robot_asks_the_user():
+    s = uninformative_session()
     reply = s.send("mm, dunno, hard to say")
     assert reply.category == "fallback" and reply.llm_calls == 0
     assert "I can do these" in reply.text and "bacon and egg sandwich" in reply.text
@@ -123,10 +128,7 @@ def test_tasks_named_in_part_are_offered_when_no_plan_can_be_made():
 
 
 def test_a_request_for_a_pick_is_an_offer_when_no_check_settles_it():
-    prompts = load_tree("trees/bt_action_plus.yaml").prompts
-    coin = {name: NodeFit(0.5, 40, 0.5, (0.4, 0.6), False, prompt_fingerprint(prompts, name))
-            for name in ("ambiguity", "known_task", "physical_request")}
-    s = session(calibration=Calibration("scripted", "kitchen", 0.15, "2026-12-12", "x", nodes=coin))
+    s = uninformative_session()
     reply = s.send("hmm, what would you suggest")
     assert reply.category == "ambiguous" and reply.llm_calls == 0, reply.text
     assert reply.text.startswith("I can do these: bacon and egg sandwich") and "I'm not sure" not in reply.text
