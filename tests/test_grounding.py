@@ -464,6 +464,9 @@ def test_a_question_about_what_there_is_asks_for_options(text, asks):
     ("barista", "Do you have oat milk?", False),  # names an item
     ("barista", "How much is a latte?", False),  # names a task
     ("kitchen", "Can you walk the dog?", False),  # a request, not a question about something else
+    ("kitchen", "What's your favourite colour?", True),  # the robot's own taste in a thing the domain lacks
+    ("barista", "What's your favourite drink?", False),  # asks for a pick
+    ("kitchen", "Is it going to rain this afternoon?", True),  # "rain this afternoon" is no imperative
 ])
 def test_a_question_about_something_else_is_small_talk(domain, text, other):
     from engine.grounding.decide import asks_about_something_else
@@ -491,3 +494,38 @@ def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():
     assert reply.category == "ambiguous" and not reply.done and not reply.calls
     titles = [t.title for t in s.domain.tasks.values()]
     assert all(t in reply.text for t in titles) and reply.text.endswith("Which one would you like?")
+
+
+def test_it_is_stays_a_statement_and_the_possessive_s_goes():
+    assert tokenize("It's bin day, what's good? The cat's bowl") == [
+        "it", "is", "bin", "day", ",", "what", "is", "good", "?", "the", "cat", "bowl"]
+
+
+@pytest.mark.parametrize("domain, text, task", [
+    ("household", "It's bin day, can you put the bins out?", "take_out_the_rubbish"),
+    ("kitchen", "The living room floor is filthy, could you vacuum and mop it?", None),
+])
+def test_a_statement_before_the_request_leaves_no_stray_words(domain, text, task):
+    d = load_domain(domain)
+    grounding = ground(text, d)
+    assert grounding.stray == ()
+    assert [m.task for m in grounding.tasks][:1] == ([task] if task else [])
+
+
+def test_a_statement_alone_is_still_read_word_for_word():
+    assert ground("The living room floor is filthy.", KITCHEN).stray == ("filthy",)
+
+
+@pytest.mark.parametrize("text", ["Would you mind making me a peanut butter and jam sandwich?",
+                                  "Could you be getting me a peanut butter and jelly sandwich?"])
+def test_an_inflected_request_verb_is_a_verb(text):
+    grounding = ground(text, KITCHEN)
+    assert grounding.stray == () and [m.task for m in grounding.tasks] == [PBJ]
+
+
+def test_verb_base_finds_the_verb_an_inflection_comes_from():
+    from engine.grounding.words import verb_base
+
+    verbs = {"make", "mop", "bring", "fix"}
+    assert [verb_base(w, verbs) for w in ("making", "mopping", "brings", "fixes", "morning", "thing")] == [
+        "make", "mop", "bring", "fix", None, None]

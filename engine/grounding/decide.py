@@ -10,7 +10,7 @@ from ..domain import Domain, Task, resolve_item_ref
 from ..domain.edit import ALL, Edit
 from ..domain.params import placing
 from ..domain.simulation import item_limit
-from .lexicon import lexicon
+from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import Grounding
 from .words import FILLER, GLUE, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
@@ -376,8 +376,15 @@ def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
     if not words or words[0] not in ("what", "where", "when", "who", "why", "how", "do", "does", "did", "is",
                                      "are", "was", "were"):
         return False
-    if any(t in RECOMMENDING for t in toks):
-        return False  # "what's good here?", "what do most people order?": asking for a pick after all
     lex = lexicon(domain)
+    if any(t in RECOMMENDING and not _of_something_else(toks, k, lex) for k, t in enumerate(toks)):
+        return False  # "what's good here?", "what do most people order?": asking for a pick after all
     known = lex.item_words | lex.task_words | lex.vocabulary | lex.verbs
     return not any(stem(t) in known for t in toks if t not in FILLER and t not in GLUE)
+
+
+def _of_something_else(toks: list[str], k: int, lex: Lexicon) -> bool:
+    """Whether the word of praise at ``k`` asks about the robot's own taste in a thing the domain does not know
+    ("your favourite colour"), so it asks for no pick ("your favourite drink" does)."""
+    after = toks[k + 1] if k + 1 < len(toks) else ""
+    return k > 0 and toks[k - 1] == "your" and after.isalpha() and unknown_word(stem(after), lex)

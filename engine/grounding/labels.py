@@ -11,7 +11,7 @@ from typing import Any
 from .lexicon import Lexicon
 from .words import (
     DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
-    TALK, VAGUE, WH, similarity)
+    TALK, VAGUE, WH, similarity, verb_base)
 
 
 @dataclass
@@ -144,8 +144,8 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
             return kind
     after_determiner = i > 0 and (toks[i - 1] in DETERMINERS or toks[i - 1] in NUMBERS or toks[i - 1].isdigit())
     # "this place", "the order", "six spoons": a noun
-    if (word in REQUEST_VERBS or s in lex.verbs or (word == "like" and i and toks[i - 1] == "would")) \
-            and not after_determiner:
+    verb = verb_base(word, REQUEST_VERBS | lex.verbs) or s in lex.verbs
+    if (verb or (word == "like" and i and toks[i - 1] == "would")) and not after_determiner:
         return "verb"
     if word in FILLER or word in GLUE or s in MEASURES or s in lex.names:
         return "filler"

@@ -306,7 +306,8 @@ def _request_frames(parse: _Parse) -> None:
         if lab.kind == "verb":
             verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
             first = i + 1
-        elif nxt in DETERMINERS | {"me", "us"}:  # an imperative: "mow the lawn"
+        elif nxt in DETERMINERS | {"me", "us"} and parse.toks[0] not in WH | AUX_QUESTION:
+            # an imperative: "mow the lawn" (not "is it going to rain this afternoon?")
             verb, first = lab.word, i + 1
         elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in ARTICLES for k in range(i))):
             verb, first = "make", i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)"
@@ -351,7 +352,9 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
     for p in lex.task_phrases:
         heads.setdefault(p.head, []).append(p.ref)
     stray, named = [], []
-    said = _statements(labels) if mentions else set()
+    said = _statements(labels)
+    if not mentions and not any(lab.kind == "verb" for i, lab in enumerate(labels) if i not in said):
+        said = set()  # only a statement ("the floor is filthy"): what it says is all there is to read
     for i, lab in enumerate(labels):
         if lab.used or lab.kind in ("filler", "punct", "conj", "task", "verb", "op", "ref") or i in said:
             continue

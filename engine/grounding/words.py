@@ -4,6 +4,7 @@ similarity, and the words task ranking compares (``overlap_words``)."""
 from __future__ import annotations
 
 import re
+from collections.abc import Set as AbstractSet
 import unicodedata
 from functools import lru_cache
 
@@ -87,7 +88,8 @@ SOCIAL_COMPANY = {"see", "soon", "all", "everything", "nice", "day", "night", "d
 PUNCT = {",", ".", "?", "!", ";", ":"}
 HARD_STOPS = {".", "?", "!", ";"}
 _CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b", " not"), (r"'d\b", " would"),
-                 (r"'ll\b", " will"), (r"'m\b", " am"), (r"'re\b", " are"), (r"'ve\b", " have"), (r"'s\b", ""))
+                 (r"'ll\b", " will"), (r"'m\b", " am"), (r"'re\b", " are"), (r"'ve\b", " have"),
+                 (r"\b(it|that|there|here|what|where|who|how|he|she)'s\b", r"\1 is"), (r"'s\b", ""))
 _TOKEN = re.compile(r"[a-z]+|\d+(?:\.\d+)?(?:st|nd|rd|th)?|[,.;:!?]")
 STRONG = 0.8
 
@@ -99,6 +101,19 @@ def tokenize(text: str) -> list[str]:
     for pattern, replacement in _CONTRACTIONS:
         text = re.sub(pattern, replacement, text)
     return _TOKEN.findall(text)
+
+
+def verb_base(word: str, verbs: AbstractSet[str]) -> str | None:
+    """The verb of ``verbs`` that ``word`` inflects ("making" -> make, "stopping" -> stop, "brings" -> bring)."""
+    if word in verbs:
+        return word
+    roots: list[str] = []
+    if word.endswith("ing") and len(word) > 5:
+        root = word[:-3]
+        roots = [root, root + "e", root[:-1] if len(root) > 2 and root[-1] == root[-2] else root]
+    elif word.endswith("s") and len(word) > 3:
+        roots = [word[:-1], word[:-2] if word.endswith("es") else word[:-1]]
+    return next((r for r in roots if r in verbs), None)
 
 
 def stem(word: str) -> str:
