@@ -529,3 +529,26 @@ def test_verb_base_finds_the_verb_an_inflection_comes_from():
     verbs = {"make", "mop", "bring", "fix"}
     assert [verb_base(w, verbs) for w in ("making", "mopping", "brings", "fixes", "morning", "thing")] == [
         "make", "mop", "bring", "fix", None, None]
+
+
+@pytest.mark.parametrize("domain, text, task", [
+    ("barista", "can i have a cap a chino please", "cappuccino"),
+    ("barista", "amer a car no please", "americano"),
+    ("kitchen", "peanut butter and jelly sand witch please", PBJ),
+])
+def test_a_long_name_heard_as_several_words_is_joined_again(domain, text, task):
+    from engine.grounding.parse import rejoined
+    from engine.grounding import lexicon
+
+    d = load_domain(domain)
+    assert len(rejoined(tokenize(text), lexicon(d))) < len(tokenize(text))
+    assert [m.task for m in ground(text, d).tasks] == [task]
+
+
+@pytest.mark.parametrize("text", ["It's bin day, can you put the bins out?", "Could you take the dog for a walk?",
+                                  "Can you deal with the dishes?"])
+def test_words_that_make_no_name_together_stay_apart(text):
+    from engine.grounding.parse import rejoined
+    from engine.grounding import lexicon
+
+    assert rejoined(tokenize(text), lexicon(load_domain("household"))) == tokenize(text)

@@ -13,7 +13,7 @@ from ..domain.edit import ALL
 from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
 from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
-                    WH, stem, tokenize)
+                    WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -112,9 +112,39 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
     return result
 
 
+def rejoined(toks: list[str], lex: Lexicon) -> list[str]:
+    """``toks`` with a long name heard as two to four words joined again ("cap a chino", "amer a car no"): a run
+    of words none of which the domain knows (bar short ones inside it), beginning and ending on a word of
+    substance, whose letters are within three edits (and 30 %) of one name word of seven letters or more."""
+    names = sorted(w for w in lex.task_words | lex.item_words if len(w) >= 7 and w.isalpha())
+    if not names:
+        return toks
+    known = lex.task_words | lex.item_words | lex.vocabulary
+    out: list[str] = []
+    i = 0
+    while i < len(toks):
+        for n in (4, 3, 2):
+            run = toks[i:i + n]
+            if len(run) < n or not all(t.isalpha() for t in run) or run[0] in GLUE | FILLER \
+                    or run[-1] in GLUE | FILLER or any(stem(t) in known and len(t) > 3 for t in run):
+                continue
+            joined = "".join(run)
+            scored = sorted((distance(joined, w), w) for w in names if w[0] == joined[0])
+            best = [w for d, w in scored if d == scored[0][0]] if scored else []
+            if best and scored[0][0] <= min(3, 0.3 * len(best[0])) and \
+                    all(distance(a, b) <= 2 for a in best for b in best):  # spellings of one name
+                out.append(scored[0][1])
+                i += n
+                break
+        else:
+            out.append(toks[i])
+            i += 1
+    return out
+
+
 def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str | None) -> Grounding:
     lex = lexicon(domain)
-    toks = tokenize(text)
+    toks = rejoined(tokenize(text), lex)
     stems = [stem(t) for t in toks]
     mentions, taken, partial = find_tasks(stems, lex)
     parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
