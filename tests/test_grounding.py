@@ -552,3 +552,12 @@ def test_words_that_make_no_name_together_stay_apart(text):
     from engine.grounding import lexicon
 
     assert rejoined(tokenize(text), lexicon(load_domain("household"))) == tokenize(text)
+
+
+def test_and_a_verb_on_a_pronoun_is_another_step_of_the_task_named_not_an_item_added():
+    household = load_domain("household")
+    grounding = ground("Load the dishwasher and put it on.", household)
+    assert [m.task for m in grounding.tasks] == ["load_and_run_the_dishwasher"]
+    assert grounding.doubts == () and grounding.changes == () and grounding.stray == ()
+    added = ground("a bacon and egg sandwich and bacon", KITCHEN)
+    assert added.changes == ({"op": "add", "item": "bacon", "count": None},)

@@ -193,8 +193,9 @@ def _edit_words(parse: _Parse) -> None:
         if lab.used:
             continue
         op = lab.value if lab.kind == "op" else None
-        if lab.kind == "conj" and lab.value == "and" and (p := previous_label(labels, i)) and p.kind == "task":
-            op = "add"
+        if lab.kind == "conj" and lab.value == "and" and (p := previous_label(labels, i)) and p.kind == "task" \
+                and not ((n := next_label(labels, i)) and n.kind == "verb" and _on_what_was_named(labels, n)):
+            op = "add"  # "<task> and <item>", not "<task> and put it on" (another step of what was named)
         if lab.kind == "neg" and lab.word == "not" and (n := next_label(labels, i)) and n.kind in ("item", "verb"):
             op = "remove"
         if op is None:
@@ -217,6 +218,15 @@ def _edit_words(parse: _Parse) -> None:
                 before.used = True
             chunks, _ = read_slot(labels, i + 1)
             _apply(parse, op, parse.things(chunks), count, i)
+
+
+PRONOUNS = {"it", "them", "that", "this", "those", "these"}
+
+
+def _on_what_was_named(labels: list[Label], verb: Label) -> bool:
+    """Whether ``verb`` acts on a pronoun ("put it on", "run them"): on what the message already named."""
+    k = labels.index(verb) + 1
+    return k < len(labels) and labels[k].word in PRONOUNS
 
 
 def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: int) -> None:

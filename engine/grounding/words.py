@@ -15,7 +15,7 @@ FILLER = {
     "please", "pls", "plz", "thanks", "thank", "thx", "cheers", "hi", "hello", "hey", "ok", "okay", "so", "well",
     "um", "uhm", "uh", "er", "erm", "hmm", "hm", "mm", "mmm", "oh", "ah", "yes", "yeah", "yep", "sure", "right", "now", "today",
     "tonight", "then", "also", "too", "again", "just", "really", "actually", "maybe", "perhaps", "quickly", "soon",
-    "kindly", "i", "you", "we", "it", "its", "me", "us", "myself", "can", "could", "would", "will", "shall",
+    "kindly", "i", "you", "we", "it", "its", "them", "they", "me", "us", "myself", "can", "could", "would", "will", "shall",
     "should", "may", "might", "do", "does", "be", "is", "am", "are", "was", "been", "have", "has", "had", "get",
     "got", "give", "make", "want", "like", "love", "need", "fancy", "prefer", "wish", "take", "order", "go",
     "going", "let", "think", "great", "good", "nice", "lovely", "perfect", "fine", "wonderful", "awesome",
@@ -183,4 +183,4 @@ def similarity(said: str, known: str) -> float:
     return 0.0
 
 
-OPS_WORDS = {w for key in OPS for w in key if w not in ("the", "of", "than", "out")} | {"times"}
+OPS_WORDS = {w for key in OPS for w in key if w not in ("the", "of", "than", "out", "on")} | {"times"}
