@@ -561,3 +561,38 @@ def test_and_a_verb_on_a_pronoun_is_another_step_of_the_task_named_not_an_item_a
     assert grounding.doubts == () and grounding.changes == () and grounding.stray == ()
     added = ground("a bacon and egg sandwich and bacon", KITCHEN)
     assert added.changes == ({"op": "add", "item": "bacon", "count": None},)
+
+
+@pytest.mark.parametrize("domain, text, reason", [
+    ("household", "Fetch my car keys, please.", "I don't know how to fetch my car keys"),
+    ("kitchen", "Please repaint the kitchen walls.", "I don't know how to repaint the kitchen walls"),
+    ("barista", "Could you warm up a croissant for me?", "I don't know how to warm up a croissant"),
+])
+def test_a_thing_asked_for_whose_last_word_the_domain_lacks_is_declined_by_name(domain, text, reason):
+    d = load_domain(domain)
+    decision = decide(ground(text, d), d)
+    assert decision.category == "infeasible" and decision.reason == reason
+
+
+def test_an_edit_on_a_known_item_with_an_unknown_word_stays_a_doubt():
+    grounding = ground("pancakes with maple serum", KITCHEN)
+    assert grounding.doubts and decide(grounding, KITCHEN) is None
+
+
+@pytest.mark.parametrize("domain, text, task, removed", [
+    ("barista", "Just a plain flat white then.", "flat_white", None),  # puts nothing on: plain is as it is
+    ("barista", "a plain hot chocolate", "hot_chocolate", ("whipped_cream",)),  # the topping goes
+])
+def test_plain_leaves_out_what_the_task_puts_on_and_else_means_as_it_is(domain, text, task, removed):
+    d = load_domain(domain)
+    grounding = ground(text, d)
+    strict, lenient = decide(grounding, d), decide(grounding, d, lenient=True)
+    if removed is None:
+        assert strict.category == "clear" and strict.task == task
+    else:
+        assert strict is None and lenient.category == "modification" and lenient.edit.remove == removed
+
+
+def test_what_one_has_got_is_no_request():
+    grounding = ground("I've got a real sweet tooth today.", KITCHEN)
+    assert grounding.unknown == () and decide(grounding, KITCHEN) is None

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from math import ceil
+from collections.abc import Sequence
 from typing import Any
 
 from ..domain import Domain, Task, resolve_item_ref
+from ..domain.calls import Arg
+from ..domain.model import Action
 from ..domain.edit import ALL, Edit
 from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
-from .parse import Grounding
+from .parse import PLAIN_DOUBT, Grounding
 from .words import FILLER, GLUE, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
@@ -40,7 +43,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     decision on its own, but the edit to propose once another scorer has decided the request is a change.
     """
     g = grounding
-    if g.doubts and not lenient:
+    if g.doubts and not lenient and not _plain_as_it_is(g, domain):
         return None
     over = _over_limit(g, domain)
     if over:
@@ -166,11 +169,33 @@ def _plain(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
         return []
     task = domain.tasks[task_id]
     made = {i for step in task.steps for i, v in domain.actions[step.action].bind(step.args)[1].items() if v > 0}
-    placed = [spot.placed(step.args) for step in task.steps
-              if (spot := placing(domain.actions[step.action])) and spot.item is not None]
+    placed = [item for step in task.steps if (item := _put_on(domain.actions[step.action], step.args))]
     said = {stem(t) for t in tokenize(g.text)}
     kept = {item for item in placed if {stem(w) for w in item.split("_")} <= said}  # "plain X with Y"
     return [{"op": "remove", "item": item} for item in dict.fromkeys(placed) if item not in made | kept]
+
+
+def _put_on(action: Action, args: Sequence[Arg]) -> str | None:
+    """The item a step puts on or beside the result as it is: what a placing step told its item places, or
+    the item a step that passes the result through adds to it (``consumes: {$topping: 1, drink: 1}``)."""
+    spot = placing(action)
+    if spot and spot.item is not None:
+        return spot.placed(args)
+    if not action.produces or not set(action.produces) <= set(action.consumes):
+        return None
+    names = [p.name for p in action.params]
+    for key in action.consumes:
+        if key.startswith("$") and key[1:] in names and action.params[names.index(key[1:])].type == "item":
+            return str(args[names.index(key[1:])])
+    return None
+
+
+def _plain_as_it_is(g: Grounding, domain: Domain) -> bool:
+    """Whether "plain" is the only doubt and means the task as it is: one task named, nothing else, and the
+    task puts nothing on as it is ("a plain <task>" of a task that adds no topping)."""
+    named = {m.task for m in g.tasks}
+    return g.doubts == (PLAIN_DOUBT,) and len(named) == 1 and not g.items and not g.changes and not g.stray \
+        and not _plain(g, named.pop(), domain)
 
 
 def _main_item(task: Task, domain: Domain) -> str | None:

@@ -213,6 +213,19 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     return {"count": count, "modifier": modifier} if count is not None or modifier else None
 
 
+def unknown_head(chunk: list[Label], toks: list[str]) -> dict | None:
+    """The thing asked for when a phrase ends on a word the domain does not know and names no item ("the
+    garden walls", "my car keys"): its last word says what the thing is, the words before only which one."""
+    content = [k for k, lab in enumerate(chunk) if lab.kind != "filler"]
+    if not content or chunk[content[-1]].kind != "unknown" or \
+            any(chunk[k].kind not in ("unknown", "vocab", "taskword", "itemword") for k in content):
+        return None
+    first = content[0]
+    det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)
+    return {"unknown": _text(chunk[first:content[-1] + 1], toks), "phrase": _text(chunk[det:content[-1] + 1], toks),
+            "count": None}
+
+
 def _measured(chunk: list[Label], first: int, last: int, items: list[int]) -> int | None:
     """The item of "<one unknown word> of (the) <item>" ending the chunk ("a drop of milk"), if that is it."""
     if first != last or len(items) != 1 or items[0] <= last + 1 or chunk[last + 1].word != "of":

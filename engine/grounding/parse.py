@@ -10,7 +10,8 @@ from typing import Any
 
 from ..domain import Domain
 from ..domain.edit import ALL
-from .labels import MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot
+from .labels import (MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
+                     unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
 from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
                     WH, distance, stem, tokenize)
@@ -72,11 +73,12 @@ class _Parse:
     quantities: list[dict] = field(default_factory=list)
     doubts: list[str] = field(default_factory=list)
 
-    def things(self, chunks: list[list[Label]]) -> list[dict]:
-        """What each chunk names, its words marked as explained (doubts and quantities recorded)."""
+    def things(self, chunks: list[list[Label]], asked: bool = False) -> list[dict]:
+        """What each chunk names, its words marked as explained (doubts and quantities recorded); ``asked``:
+        the chunks are things asked for, so a phrase ending on an unknown word names an unknown thing."""
         out = []
         for chunk in chunks:
-            thing = read_chunk(chunk, self.toks)
+            thing = asked_thing(chunk, self.toks) if asked else read_chunk(chunk, self.toks)
             for lab in chunk:
                 lab.used = True
             if thing and "doubt" in thing:
@@ -88,6 +90,13 @@ class _Parse:
                                             "ref": thing.get("item") or thing["unknown"],
                                             "text": thing.get("text") or thing["unknown"]})
         return out
+
+
+def asked_thing(chunk: list[Label], toks: list[str]) -> dict | None:
+    """What a chunk asked for names (see ``read_chunk``), where a phrase ending on an unknown word is that
+    unknown thing ("repaint the garden walls") rather than a doubt."""
+    thing = read_chunk(chunk, toks)
+    return (unknown_head(chunk, toks) or thing) if thing and "doubt" in thing else thing
 
 
 _GROUNDED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> recent (inputs -> Grounding)
@@ -202,7 +211,7 @@ def _edit_words(parse: _Parse) -> None:
             continue
         lab.used = True
         if op == "plain":
-            parse.doubts.append("'plain' does not say which items to leave out")
+            parse.doubts.append(PLAIN_DOUBT)
         elif op == "only":
             if (n := next_label(labels, i)) and n.kind == "item":
                 parse.doubts.append(f"'{lab.word}' keeps some items without saying what goes")
@@ -220,6 +229,8 @@ def _edit_words(parse: _Parse) -> None:
             _apply(parse, op, parse.things(chunks), count, i)
 
 
+PLAIN_DOUBT = "'plain' does not say which items to leave out"
+PARTICLES = {"up", "out", "off", "down", "over", "away", "back"}  # of a phrasal verb: "pick up", "clean out"
 PRONOUNS = {"it", "them", "that", "this", "those", "these"}
 
 
@@ -349,6 +360,9 @@ def _request_frames(parse: _Parse) -> None:
         elif nxt in DETERMINERS | {"me", "us"} and parse.toks[0] not in WH | AUX_QUESTION:
             # an imperative: "mow the lawn" (not "is it going to rain this afternoon?")
             verb, first = lab.word, i + 1
+        elif nxt in PARTICLES and i + 2 < len(labels) and labels[i + 2].word in DETERMINERS \
+                and parse.toks[0] not in WH | AUX_QUESTION:  # "clean out the shed", "pick up the kite"
+            verb, first = f"{lab.word} {nxt}", i + 2
         elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in ARTICLES for k in range(i))):
             verb, first = "make", i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)"
         else:
@@ -365,7 +379,7 @@ def _request_frames(parse: _Parse) -> None:
         lab.used = True
         asked = []
         for chunk in chunks:
-            thing = read_chunk(chunk, parse.toks)
+            thing = asked_thing(chunk, parse.toks)
             if not (thing and "unknown" in thing):
                 break
             asked.append((chunk, thing))
@@ -373,7 +387,7 @@ def _request_frames(parse: _Parse) -> None:
             parse.things([asked[0][0]])
             parse.doubts.append(f"a lone word the catalogue does not name: {asked[0][1]['unknown']}")
         elif asked:
-            parse.things([chunk for chunk, _ in asked])
+            parse.things([chunk for chunk, _ in asked], asked=True)
             parse.unknown.append({"text": " and ".join(t["unknown"] for _, t in asked), "slot": "request",
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
 
@@ -428,8 +442,9 @@ BE = {"is", "are", "was", "were", "am", "be", "been"}
 
 
 def _perfect(word: str, after: str) -> bool:
-    """ "have finished", "got dropped": a tense (a form of have with a past participle), not a request."""
-    return word in ("have", "has", "had", "got") and after.endswith("ed")
+    """ "have finished", "got dropped", "I've got a cold": a tense (a form of have with a past participle) or
+    what one has, not a request."""
+    return word in ("have", "has", "had", "got") and (after.endswith("ed") or after == "got" and word != "got")
 
 
 def _statements(labels: list[Label]) -> set[int]:
