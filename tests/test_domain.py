@@ -557,3 +557,22 @@ _args = st.lists(st.one_of(st.integers(-1000, 1000), _names), max_size=4)
 def test_parse_call_round_trip(name, args, space):
     text = f"{space}{name}({space}{(',' + space).join(map(str, args))}{space}){space}"
     assert parse_call(text) == (name, args)
+
+
+def test_a_task_title_that_says_what_to_do_is_told_from_one_that_names_a_thing():
+    from engine.domain import load_domain
+
+    household, kitchen = load_domain("household"), load_domain("kitchen")
+    assert household.tasks["take_out_the_rubbish"].doing and household.tasks["load_and_run_the_dishwasher"].doing
+    assert not any(t.doing for t in kitchen.tasks.values())  # "bacon and egg sandwich" names a thing
+
+
+def test_replies_ask_to_do_a_doing_task_and_offer_a_thing():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
+        asked = s.send("Water the houseplants, there are five of them.")
+        done = s.send("yes")
+    assert asked.text == "Just to be sure: shall I bring a glass of water?"
+    assert done.done and done.text.endswith("Great, I will bring a glass of water now.")

@@ -146,7 +146,8 @@ subtrees:
             prompt: follow_up
             output: reply
             fallback: >-
-              {% if candidates | length == 1 %}Did you mean the {{ candidates[0].title }}?{% else %}I can do a
+              {% if candidates | length == 1 %}{% if candidates[0].doing %}Shall I {{ candidates[0].title }}?{% else
+              %}Did you mean the {{ candidates[0].title }}?{% endif %}{% else %}I can do a
               few things that might fit. {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {%
               endfor %}Which one would you like, or would you like something else?{% endif %}
           - {type: say, name: ask follow-up, text: "{{ reply }}", category: ambiguous}
@@ -246,7 +247,8 @@ subtrees:
                           - type: say
                             name: ask to make sure
                             category: ambiguous
-                            text: "Just to be sure: would you like the {{ task.title }}?"
+                            text: "Just to be sure: {% if task.doing %}shall I {{ task.title }}{% else %}would you like the {{ task.title
+                              }}{% endif %}?"
                           - {type: await_user, name: wait for yes}
               - {type: subtree, name: known but modified, ref: modification}
       - {type: subtree, name: ask which task, ref: bt_action.yaml#offer_candidates}

@@ -152,6 +152,19 @@ class Task:
     description: str
     steps: tuple[Step, ...]
 
+    @property
+    def doing(self) -> bool:
+        """Whether the title says what to do ("take out the bins") rather than names a thing ("a kite"):
+        its second word begins the object or ends the verb. Replies say "shall I take out the bins?" then,
+        not "would you like the take out the bins?"."""
+        words = self.title.lower().split()
+        return len(words) > 1 and words[1] in TITLE_VERB_NEXT or \
+            len(words) > 3 and words[1] == "and" and words[3] in TITLE_VERB_NEXT  # "load and run the dishwasher"
+
+
+TITLE_VERB_NEXT = {"the", "a", "an", "my", "your", "our", "his", "her", "their", "some", "all", "out", "up", "away",
+                   "down", "off"}
+
 
 @dataclass(frozen=True, eq=False)
 class Domain:
@@ -202,7 +215,7 @@ class Domain:
             "limits": {"max_quantity": self.limits.max_quantity, "max_steps": self.limits.max_steps},
             "end_with": list(self.plan_end),
             "item_kinds": dict(self.item_kinds),
-            "tasks": [{"id": t.id, "title": t.title, "description": t.description,
+            "tasks": [{"id": t.id, "title": t.title, "description": t.description, "doing": t.doing,
                        "aliases": list(t.aliases), "steps": [s.text for s in t.steps]}
                       for t in self.tasks.values()],
             "actions": [{"name": a.name, "signature": a.signature, "description": a.description}

@@ -10,7 +10,7 @@ from typing import Any
 
 from ..domain import Domain
 from ..domain.edit import ALL
-from .labels import (MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
+from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
                      unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
 from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
@@ -125,20 +125,23 @@ def rejoined(toks: list[str], lex: Lexicon) -> list[str]:
     """``toks`` with a long name heard as two to four words joined again ("cap a chino", "amer a car no"): a run
     of words none of which the domain knows (bar short ones inside it), beginning and ending on a word of
     substance, whose letters are within three edits (and 30 %) of one name word of seven letters or more."""
-    names = sorted(w for w in lex.task_words | lex.item_words if len(w) >= 7 and w.isalpha())
+    names: dict[str, list[str]] = {}  # by first letter
+    for w in sorted(lex.task_words | lex.item_words):
+        if len(w) >= 7 and w.isalpha():
+            names.setdefault(w[0], []).append(w)
     if not names:
         return toks
     known = lex.task_words | lex.item_words | lex.vocabulary
     out: list[str] = []
     i = 0
     while i < len(toks):
-        for n in (4, 3, 2):
+        for n in (4, 3, 2) if i < ITEM_WORDS and toks[i][:1] in names else ():
             run = toks[i:i + n]
             if len(run) < n or not all(t.isalpha() for t in run) or run[0] in GLUE | FILLER \
                     or run[-1] in GLUE | FILLER or any(stem(t) in known and len(t) > 3 for t in run):
                 continue
             joined = "".join(run)
-            scored = sorted((distance(joined, w), w) for w in names if w[0] == joined[0])
+            scored = sorted((distance(joined, w), w) for w in names[joined[0]])
             best = [w for d, w in scored if d == scored[0][0]] if scored else []
             if best and scored[0][0] <= min(3, 0.3 * len(best[0])) and \
                     all(distance(a, b) <= 2 for a in best for b in best):  # spellings of one name

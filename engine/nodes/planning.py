@@ -23,7 +23,7 @@ KNOWNO_QHAT = {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
 
 def task_dict(task) -> dict:
     """A known task as the blackboard holds it: id, title, description."""
-    return {"id": task.id, "title": task.title, "description": task.description}
+    return {"id": task.id, "title": task.title, "description": task.description, "doing": task.doing}
 
 
 def preselect(tasks: list, text: str, top_k: int | None) -> list:
@@ -191,6 +191,9 @@ class Execute(EngineBehaviour):
             return Status.FAILURE
         if not self.runtime.execute(self, plan, task, self.params.get("category")):
             return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
-        what = task.title if task else ((plan.title if plan else None) or "the new plan")
-        self.runtime.say(f"Great, I will start on {what} now.")
+        if task is not None and task.doing:
+            self.runtime.say(f"Great, I will {task.title} now.")
+        else:
+            what = task.title if task else ((plan.title if plan else None) or "the new plan")
+            self.runtime.say(f"Great, I will start on {what} now.")
         return Status.SUCCESS
