@@ -567,6 +567,7 @@ def test_and_a_verb_on_a_pronoun_is_another_step_of_the_task_named_not_an_item_a
     ("household", "Fetch my car keys, please.", "I don't know how to fetch my car keys"),
     ("kitchen", "Please repaint the kitchen walls.", "I don't know how to repaint the kitchen walls"),
     ("barista", "Could you warm up a croissant for me?", "I don't know how to warm up a croissant"),
+    ("kitchen", "Could you make me a goat cheese salad?", "I don't know how to make a goat cheese salad"),
 ])
 def test_a_thing_asked_for_whose_last_word_the_domain_lacks_is_declined_by_name(domain, text, reason):
     d = load_domain(domain)
@@ -577,6 +578,11 @@ def test_a_thing_asked_for_whose_last_word_the_domain_lacks_is_declined_by_name(
 def test_an_edit_on_a_known_item_with_an_unknown_word_stays_a_doubt():
     grounding = ground("pancakes with maple serum", KITCHEN)
     assert grounding.doubts and decide(grounding, KITCHEN) is None
+
+
+def test_an_unknown_word_that_may_end_a_longer_item_name_is_no_thing_asked_for():
+    grounding = ground("can I have the maple serum", KITCHEN)  # "maple syrup", misheard
+    assert grounding.unknown == () and decide(grounding, KITCHEN) is None
 
 
 @pytest.mark.parametrize("domain, text, task, removed", [

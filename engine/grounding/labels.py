@@ -4,6 +4,7 @@ request verbs."""
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from typing import Any
@@ -11,7 +12,7 @@ from typing import Any
 from .lexicon import Lexicon
 from .words import (
     DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
-    TALK, VAGUE, WH, similarity, verb_base)
+    TALK, VAGUE, WH, similarity, stem, verb_base)
 
 
 @dataclass
@@ -213,12 +214,17 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     return {"count": count, "modifier": modifier} if count is not None or modifier else None
 
 
-def unknown_head(chunk: list[Label], toks: list[str]) -> dict | None:
-    """The thing asked for when a phrase ends on a word the domain does not know and names no item ("the
-    garden walls", "my car keys"): its last word says what the thing is, the words before only which one."""
+def unknown_head(chunk: list[Label], toks: list[str], openers: Mapping[str, AbstractSet[str]]) -> dict | None:
+    """The thing asked for when a phrase ends on a word the domain does not know ("the garden walls", "my car
+    keys", "a paper kite box"): its last word says what the thing is, the words before only which one.
+    Not where the word before it begins a longer item name whose next word begins with the same letter
+    (``openers``: "paper" -> "towel"), as a misheard end of that name ("paper tower") is as likely."""
     content = [k for k, lab in enumerate(chunk) if lab.kind != "filler"]
     if not content or chunk[content[-1]].kind != "unknown" or \
-            any(chunk[k].kind not in ("unknown", "vocab", "taskword", "itemword") for k in content):
+            any(chunk[k].kind not in ("unknown", "vocab", "taskword", "itemword", "item") for k in content):
+        return None
+    head = chunk[content[-1]].word
+    if len(content) > 1 and any(w[:1] == head[:1] for w in openers.get(stem(chunk[content[-2]].word), ())):
         return None
     first = content[0]
     det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)

@@ -45,6 +45,10 @@ class Lexicon:
         self.item_phrases = sorted(phrases.values(), key=lambda p: -len(p.words))
         self.item_words = {w for p in self.item_phrases for w in p.content}
         self.task_words = {w for p in self.task_phrases for w in p.content}
+        self.item_openers: dict[str, set[str]] = {}  # a word that begins a longer item name -> its next words
+        for p in self.item_phrases:
+            for w, after in zip(p.words, p.words[1:]):
+                self.item_openers.setdefault(w, set()).add(after)
         self.verbs = {name.split("_")[0] for name in domain.actions}
         self.verbs |= {tid.split("_")[0] for tid in domain.tasks} - self.item_words
         texts = [domain.title, domain.persona.role, domain.persona.name, *domain.item_kinds.values(),

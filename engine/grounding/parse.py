@@ -78,7 +78,7 @@ class _Parse:
         the chunks are things asked for, so a phrase ending on an unknown word names an unknown thing."""
         out = []
         for chunk in chunks:
-            thing = asked_thing(chunk, self.toks) if asked else read_chunk(chunk, self.toks)
+            thing = asked_thing(chunk, self.toks, self.lex) if asked else read_chunk(chunk, self.toks)
             for lab in chunk:
                 lab.used = True
             if thing and "doubt" in thing:
@@ -92,11 +92,11 @@ class _Parse:
         return out
 
 
-def asked_thing(chunk: list[Label], toks: list[str]) -> dict | None:
+def asked_thing(chunk: list[Label], toks: list[str], lex: Lexicon) -> dict | None:
     """What a chunk asked for names (see ``read_chunk``), where a phrase ending on an unknown word is that
     unknown thing ("repaint the garden walls") rather than a doubt."""
     thing = read_chunk(chunk, toks)
-    return (unknown_head(chunk, toks) or thing) if thing and "doubt" in thing else thing
+    return (unknown_head(chunk, toks, lex.item_openers) or thing) if thing and "doubt" in thing else thing
 
 
 _GROUNDED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> recent (inputs -> Grounding)
@@ -382,7 +382,7 @@ def _request_frames(parse: _Parse) -> None:
         lab.used = True
         asked = []
         for chunk in chunks:
-            thing = asked_thing(chunk, parse.toks)
+            thing = asked_thing(chunk, parse.toks, parse.lex)
             if not (thing and "unknown" in thing):
                 break
             asked.append((chunk, thing))
