@@ -61,7 +61,7 @@ def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | Non
         return None
     best = None
     after_determiner = i > 0 and (stems[i - 1] in DETERMINERS or stems[i - 1] in NUMBERS or stems[i - 1].isdigit())
-    for p in lex.item_phrases:
+    for p in lex.items_starting(stems[i]):
         end = i + len(p.words)
         if end > len(stems) or any(j in taken for j in range(i, end)):
             continue

@@ -37,6 +37,16 @@ def _phrase(text: str, ref: str) -> Phrase | None:
 class Lexicon:
     """Every name in a domain, as phrases, and the words they use."""
 
+    def items_starting(self, word: str) -> list[Phrase]:
+        """The item phrases whose first word ``word`` may be (``similarity`` above 0 needs the same first
+        letter or, for words of five letters or more, the same sound), longest first."""
+        found = self._by_start.get(word[:1], [])
+        if len(word) >= 5:
+            extra = [p for p in self._by_start.get("~" + sound(word), ()) if p not in found]
+            if extra:
+                found = sorted([*found, *extra], key=lambda p: -len(p.words))
+        return found
+
     def __init__(self, domain: Domain):
         self.task_phrases = [p for task in domain.tasks.values() for p in _task_phrases(task)]
         names = [(item.name.replace("_", " "), item.name) for item in domain.items.values()]
@@ -45,6 +55,11 @@ class Lexicon:
         self.item_phrases = sorted(phrases.values(), key=lambda p: -len(p.words))
         self.item_words = {w for p in self.item_phrases for w in p.content}
         self.task_words = {w for p in self.task_phrases for w in p.content}
+        self._by_start: dict[str, list[Phrase]] = {}  # item phrases by what their first word could be heard as
+        for p in self.item_phrases:
+            keys = {p.words[0][:1]} | ({"~" + sound(p.words[0])} if len(p.words[0]) >= 5 else set())
+            for key in keys:
+                self._by_start.setdefault(key, []).append(p)
         self.item_openers: dict[str, set[str]] = {}  # a word that begins a longer item name -> its next words
         for p in self.item_phrases:
             for w, after in zip(p.words, p.words[1:]):
