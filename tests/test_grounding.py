@@ -602,3 +602,10 @@ def test_plain_leaves_out_what_the_task_puts_on_and_else_means_as_it_is(domain, 
 def test_what_one_has_got_is_no_request():
     grounding = ground("I've got a real sweet tooth today.", KITCHEN)
     assert grounding.unknown == () and decide(grounding, KITCHEN) is None
+
+
+def test_it_after_a_statement_is_the_thing_the_statement_is_about():
+    decision = decide(ground("The kitchen tap is dripping, can you fix it?", KITCHEN), KITCHEN)
+    assert decision.category == "infeasible" and decision.reason == "I don't know how to fix the kitchen tap"
+    known = ground("The living room floor is filthy, could you vacuum and mop it?", KITCHEN)
+    assert known.unknown == ()  # the floor is a thing of the domain: nothing to decline

@@ -372,6 +372,13 @@ def _request_frames(parse: _Parse) -> None:
             continue
         while first < len(labels) and labels[first].word in ("me", "us", "you", "myself"):
             first += 1
+        if lab.kind == "verb" and first < len(labels) and labels[first].word in ("it", "them"):
+            said = _antecedent(parse, i)  # "The shed door is stuck, can you fix it?"
+            if said:
+                lab.used = True
+                parse.unknown.append({"text": said["unknown"], "slot": "request", "verb": verb,
+                                      "phrase": said["phrase"]})
+            continue
         if first < len(labels) and labels[first].word == "to":
             continue
         if lab.kind == "verb" and i and labels[i - 1].word == "to" and any(x.kind == "task" for x in labels[:i]):
@@ -393,6 +400,22 @@ def _request_frames(parse: _Parse) -> None:
             parse.things([chunk for chunk, _ in asked], asked=True)
             parse.unknown.append({"text": " and ".join(t["unknown"] for _, t in asked), "slot": "request",
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
+
+
+def _antecedent(parse: _Parse, before: int) -> dict | None:
+    """The unknown thing a statement before label ``before`` is about ("the shed door is stuck, ... fix it"):
+    the last "<determiner> ... <is/are/was/were>" there whose words end on one the domain lacks."""
+    labels = parse.labels
+    found = None
+    for k in range(before):
+        if labels[k].word not in DETERMINERS:
+            continue
+        j = k + 1
+        while j < before and labels[j].kind != "punct" and labels[j].word not in BE:
+            j += 1
+        if j < before and labels[j].word in BE and j > k + 1:
+            found = unknown_head(labels[k:j], parse.toks, parse.lex.item_openers) or found
+    return found
 
 
 def _lone_word(chunk: list[Label], thing: dict) -> bool:
