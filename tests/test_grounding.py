@@ -609,3 +609,10 @@ def test_it_after_a_statement_is_the_thing_the_statement_is_about():
     assert decision.category == "infeasible" and decision.reason == "I don't know how to fix the kitchen tap"
     known = ground("The living room floor is filthy, could you vacuum and mop it?", KITCHEN)
     assert known.unknown == ()  # the floor is a thing of the domain: nothing to decline
+
+
+def test_a_verb_that_is_also_an_item_name_opening_a_request_is_the_verb():
+    household = load_domain("household")
+    assert ground("Water the plants please", household).items == ()  # not the glass of water
+    water = decide(ground("Water please", household), household)  # no article after it: the thing asked for
+    assert water.category == "clear" and water.task == "bring_a_glass_of_water"

@@ -45,12 +45,22 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
             labels.append(Label("op", "times", i, times[1], toks[i], factor=float(times[0])))
             i = times[1]
             continue
-        found = (_item_at(stems, i, lex, taken) or _op_at(toks, i) or _number_at(toks, i)
+        found = (_imperative_at(toks, stems, i, lex, labels) or _item_at(stems, i, lex, taken) or _op_at(toks, i)
+                 or _number_at(toks, i)
                  or _reference_at(toks, i) or (_word_kind(toks, stems, i, lex), i + 1))
         kind, value, end = found if len(found) == 3 else (found[0], toks[i], found[1])
         labels.append(Label(kind, value, i, end, toks[i]))
         i = end
     return labels
+
+
+def _imperative_at(toks: list[str], stems: list[str], i: int, lex: Lexicon, before: list[Label]) -> tuple | None:
+    """A word that is both one of the domain's verbs and an item's name, opening the message before an article
+    or a number ("Water the plants"): the verb of a request, not the item."""
+    if stems[i] not in lex.verbs or any(lab.kind != "filler" for lab in before) or i + 1 >= len(toks) \
+            or not (toks[i + 1] in DETERMINERS or toks[i + 1] in NUMBERS or toks[i + 1].isdigit()):
+        return None
+    return "verb", toks[i], i + 1
 
 
 ITEM_WORDS = 400  # item names are looked for in a message's first 400 words (each word costs every item name)
