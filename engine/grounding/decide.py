@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from math import ceil
-from collections.abc import Sequence
 from typing import Any
 
-from ..domain import Domain, Task, resolve_item_ref
-from ..domain.calls import Arg
-from ..domain.model import Action
+from ..domain import Action, Arg, Domain, Task, resolve_item_ref
 from ..domain.edit import ALL, Edit
 from ..domain.params import placing
 from ..domain.simulation import item_limit

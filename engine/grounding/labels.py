@@ -58,9 +58,14 @@ def _imperative_at(toks: list[str], stems: list[str], i: int, lex: Lexicon, befo
     """A word that is both one of the domain's verbs and an item's name, opening the message before an article
     or a number ("Water the plants"): the verb of a request, not the item."""
     if stems[i] not in lex.verbs or any(lab.kind != "filler" for lab in before) or i + 1 >= len(toks) \
-            or not (toks[i + 1] in DETERMINERS or toks[i + 1] in NUMBERS or toks[i + 1].isdigit()):
+            or not _counts_or_determines(toks[i + 1]):
         return None
     return "verb", toks[i], i + 1
+
+
+def _counts_or_determines(word: str) -> bool:
+    """Whether ``word`` is a determiner or a number: what comes before a noun ("the can", "six spoons")."""
+    return word in DETERMINERS or word in NUMBERS or word.isdigit()
 
 
 ITEM_WORDS = 400  # item names are looked for in a message's first 400 words (each word costs every item name)
@@ -70,7 +75,7 @@ def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | Non
     if i >= ITEM_WORDS:
         return None
     best = None
-    after_determiner = i > 0 and (stems[i - 1] in DETERMINERS or stems[i - 1] in NUMBERS or stems[i - 1].isdigit())
+    after_determiner = i > 0 and _counts_or_determines(stems[i - 1])
     for p in lex.items_starting(stems[i]):
         end = i + len(p.words)
         if end > len(stems) or any(j in taken for j in range(i, end)):
@@ -153,7 +158,7 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
     for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
         if word in words:
             return kind
-    after_determiner = i > 0 and (toks[i - 1] in DETERMINERS or toks[i - 1] in NUMBERS or toks[i - 1].isdigit())
+    after_determiner = i > 0 and _counts_or_determines(toks[i - 1])
     # "this place", "the order", "six spoons": a noun
     verb = verb_base(word, REQUEST_VERBS | lex.verbs) or s in lex.verbs
     if (verb or (word == "like" and i and toks[i - 1] == "would")) and not after_determiner:
@@ -211,9 +216,7 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
                 return {"doubt": "a number of an unknown measure: " + _text(chunk, toks)}
             return {"item": chunk[measured].value, "count": None, "modifier": modifier,
                     "text": _text(chunk[measured:measured + 1], toks)}
-        det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)  # "a (quick) kite"
-        return {"unknown": _text(chunk[first:last + 1], toks), "phrase": _text(chunk[det:last + 1], toks),
-                "count": count}
+        return _unknown_thing(chunk, first, last, toks, count)
     if other:
         return {"doubt": "a phrase the catalogue does not name: " + _text(chunk, toks)}
     if len(items) > 1:
@@ -236,10 +239,14 @@ def unknown_head(chunk: list[Label], toks: list[str], openers: Mapping[str, Abst
     head = chunk[content[-1]].word
     if len(content) > 1 and any(w[:1] == head[:1] for w in openers.get(stem(chunk[content[-2]].word), ())):
         return None
-    first = content[0]
+    return _unknown_thing(chunk, content[0], content[-1], toks, None)
+
+
+def _unknown_thing(chunk: list[Label], first: int, last: int, toks: list[str], count: int | None) -> dict:
+    """The unknown thing of ``chunk[first:last + 1]``, its phrase from the determiner before it ("a (quick) kite")."""
     det = next((k for k in range(first) if chunk[k].word in DETERMINERS), first)
-    return {"unknown": _text(chunk[first:content[-1] + 1], toks), "phrase": _text(chunk[det:content[-1] + 1], toks),
-            "count": None}
+    return {"unknown": _text(chunk[first:last + 1], toks), "phrase": _text(chunk[det:last + 1], toks),
+            "count": count}
 
 
 def _measured(chunk: list[Label], first: int, last: int, items: list[int]) -> int | None:

@@ -60,6 +60,10 @@ class Lexicon:
             keys = {p.words[0][:1]} | ({"~" + sound(p.words[0])} if len(p.words[0]) >= 5 else set())
             for key in keys:
                 self._by_start.setdefault(key, []).append(p)
+        self.long_names: dict[str, list[str]] = {}  # name words of 7+ letters, by first letter (``rejoined``)
+        for w in sorted(self.task_words | self.item_words):
+            if len(w) >= 7 and w.isalpha():
+                self.long_names.setdefault(w[0], []).append(w)
         self.item_openers: dict[str, set[str]] = {}  # a word that begins a longer item name -> its next words
         for p in self.item_phrases:
             for w, after in zip(p.words, p.words[1:]):

@@ -125,10 +125,7 @@ def rejoined(toks: list[str], lex: Lexicon) -> list[str]:
     """``toks`` with a long name heard as two to four words joined again ("cap a chino", "amer a car no"): a run
     of words none of which the domain knows (bar short ones inside it), beginning and ending on a word of
     substance, whose letters are within three edits (and 30 %) of one name word of seven letters or more."""
-    names: dict[str, list[str]] = {}  # by first letter
-    for w in sorted(lex.task_words | lex.item_words):
-        if len(w) >= 7 and w.isalpha():
-            names.setdefault(w[0], []).append(w)
+    names = lex.long_names
     if not names:
         return toks
     known = lex.task_words | lex.item_words | lex.vocabulary
@@ -407,6 +404,7 @@ def _antecedent(parse: _Parse, before: int) -> dict | None:
     the last "<determiner> ... <is/are/was/were>" there whose words end on one the domain lacks."""
     labels = parse.labels
     found = None
+    before = min(before, ITEM_WORDS)  # like item names, looked for in the first 400 words (each is a scan)
     for k in range(before):
         if labels[k].word not in DETERMINERS:
             continue

@@ -4,8 +4,8 @@ similarity, and the words task ranking compares (``overlap_words``)."""
 from __future__ import annotations
 
 import re
-from collections.abc import Set as AbstractSet
 import unicodedata
+from collections.abc import Set as AbstractSet
 from functools import lru_cache
 
 GLUE = {"a", "an", "the", "and", "with", "of", "on", "in", "or", "my", "me", "to", "for", "some", "your"}
