@@ -616,3 +616,6 @@ def test_a_verb_that_is_also_an_item_name_opening_a_request_is_the_verb():
     assert ground("Water the plants please", household).items == ()  # not the glass of water
     water = decide(ground("Water please", household), household)  # no article after it: the thing asked for
     assert water.category == "clear" and water.task == "bring_a_glass_of_water"
+    barista = load_domain("barista")  # a verb that names no item stays what it was: here an edit word
+    added = ground("Could you add a pump of hazelnut to my cappuccino?", barista)
+    assert [c["item"] for c in added.changes] == ["hazelnut_syrup"] and added.stray == ()
