@@ -467,6 +467,16 @@ def test_a_question_about_what_there_is_asks_for_options(text, asks):
     ("kitchen", "What's your favourite colour?", True),  # the robot's own taste in a thing the domain lacks
     ("barista", "What's your favourite drink?", False),  # asks for a pick
     ("kitchen", "Is it going to rain this afternoon?", True),  # "rain this afternoon" is no imperative
+    # a question after a time, place, person or amount, whatever words of the domain it uses
+    ("barista", "What time does the café close today?", True), ("barista", "How long have you worked here?", True),
+    ("household", "Where should I start with the chores?", False),  # asks what to do
+    ("barista", "When you can, could you make me something warm?", False),  # a request inside it
+    ("barista", "Why not something warm?", False),  # a suggestion
+    ("barista", "Hmm, which one would you have?", False),  # asks for a pick
+    # praise for the robot that asks for nothing
+    ("barista", "Lovely music you're playing.", True), ("household", "You did a great job yesterday.", True),
+    ("household", "Great job, could you fold the laundry now?", False),  # a request after the praise
+    ("barista", "You're lovely, I'd like something sweet.", False),  # a wish after it
 ])
 def test_a_question_about_something_else_is_small_talk(domain, text, other):
     from engine.grounding.decide import asks_about_something_else

@@ -13,7 +13,8 @@ from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PLAIN_DOUBT, Grounding
-from .words import FILLER, GLUE, NUMBERS, PUNCT, SOCIAL, SOCIAL_COMPANY, stem, tokenize
+from .words import (AUX_QUESTION, CHATTER, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL, SOCIAL_COMPANY, VAGUE,
+                    WH, stem, tokenize)
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -387,23 +388,67 @@ RECOMMENDING = {"good", "best", "popular", "most", "favourite", "favorite", "nic
 
 
 def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
-    """A question that names nothing of the domain and asks for nothing ("where are the toilets?", "do you
-    take card?", "how long have you worked here?"): it opens with a question word or "do/is/are ..." (not
-    "can you ..."), and grounding found no task, item, change or thing asked for, nor a word of the
-    domain's vocabulary or a word that asks what there is."""
+    """A message that asks for nothing the robot does: praise for it ("lovely music you're playing"), a
+    question after a time, place, person, reason or amount ("what time does the café close?", "how long have
+    you worked here?"), whatever it names, or another question that names nothing of the domain ("do you take
+    card?"): it opens with a question word or "do/is/are ..." (not "can you ..."), and grounding found no
+    task, item, change or thing asked for, nor a word of the domain's vocabulary or a word that asks what
+    there is."""
     g = grounding
-    if g.tasks or g.heads or g.partial or g.items or g.changes or g.unknown or g.quantities or asks_for_options(g):
+    if g.tasks or g.changes or g.quantities or asks_for_options(g):
         return False
     toks = [t for t in tokenize(g.text) if t not in PUNCT]
-    words = [t for t in toks if t not in FILLER or t in ("do", "does", "did", "is", "are", "was", "were")]
-    if not words or words[0] not in ("what", "where", "when", "who", "why", "how", "do", "does", "did", "is",
-                                     "are", "was", "were"):
+    if _asks_after_a_fact(toks) or _praises(toks):
+        return True
+    if g.heads or g.partial or g.items or g.unknown:
+        return False
+    asking = WH - {"which", "whose"} | AUX_QUESTION - {"has", "have", "am"}  # "which one ...?" asks for a pick
+    words = [t for t in toks if t not in FILLER or t in asking]
+    if not words or words[0] not in asking:
         return False
     lex = lexicon(domain)
     if any(t in RECOMMENDING and not _of_something_else(toks, k, lex) for k, t in enumerate(toks)):
         return False  # "what's good here?", "what do most people order?": asking for a pick after all
     known = lex.item_words | lex.task_words | lex.vocabulary | lex.verbs
     return not any(stem(t) in known for t in toks if t not in FILLER and t not in GLUE)
+
+
+FACTS = {"when", "where", "who", "why"}  # question words that ask after a fact, not for a thing
+MEASURING = {"long", "old", "much", "many", "far", "often", "late", "early"}  # "how long ...", "how old ..."
+MODALS = {"can", "could", "would", "will", "may"}
+PRAISE = {"lovely", "great", "nice", "wonderful", "brilliant", "fantastic", "amazing", "beautiful", "excellent",
+          "awesome", "superb", "marvellous", "gorgeous"}
+
+
+def _asks_after_a_fact(toks: list[str]) -> bool:
+    """A question after a time, place, person, reason or amount ("where are the toilets?", "how long does
+    your battery last?", "what time is it?"), not one asking what to do ("where should I start?"), a
+    suggestion ("why not ...?") or a request inside it ("when you can, could you ...")."""
+    at = next((k for k, t in enumerate(toks) if t not in FILLER and t not in CHATTER), len(toks))
+    first, second = (toks + ["", ""])[at:at + 2]
+    if not (first in FACTS or first == "how" and second in MEASURING or first == "what" and second == "time"):
+        return False
+    if first == "why" and "not" in toks[:toks.index("why") + 4]:
+        return False
+    return not _requests(toks) and not {"should", "shall"} & set(toks)
+
+
+def _praises(toks: list[str]) -> bool:
+    """Praise for the robot that asks for nothing ("lovely music you're playing", "you did a great job"): a
+    word of praise, "you", and no question, request or vague wish."""
+    said = set(toks)
+    if not (said & PRAISE or {"well", "done"} <= said) or not said & {"you", "your", "yours"}:
+        return False
+    first = next((t for t in toks if t not in FILLER - {"you"} and t not in CHATTER), "")
+    return first not in WH | AUX_QUESTION and not _requests(toks) and not said & (REQUEST_VERBS | VAGUE | WISHES)
+
+
+WISHES = {"like", "love", "want", "need", "fancy", "prefer", "wish", "let"}
+
+
+def _requests(toks: list[str]) -> bool:
+    """Whether a request frame sits in the message ("can you ...", "could I ...", "would you ...")."""
+    return any(a in MODALS and b in ("you", "i", "we") for a, b in zip(toks, toks[1:]))
 
 
 def _of_something_else(toks: list[str], k: int, lex: Lexicon) -> bool:
