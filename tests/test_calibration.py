@@ -291,3 +291,21 @@ def test_the_default_chat_model_finds_its_calibration_for_both_trees():
         assert not any("stale" in w or "no calibration" in w for w in session.warnings), session.warnings
         fit, status = session.calibration.node("ambiguity")
         assert status == "calibrated" and fit.n > 0
+
+
+def test_the_tasks_an_ambiguous_request_fits_are_checked_against_the_domain(tmp_path):
+    path = tmp_path / "calibration.yaml"
+    path.write_text("examples:\n  - id: a\n    user: a sandwich\n    category: ambiguous\n"
+                    "    fits: [bacon_and_egg_sandwich, no_such_task]\n"
+                    "  - id: b\n    user: the toast\n    category: clear\n    fits: [bacon_and_egg_sandwich]\n",
+                    encoding="utf-8")
+    with pytest.raises(ConfigErrors) as info:
+        load_examples(load_domain("kitchen"), path)
+    text = str(info.value)
+    assert "/examples/0/fits/1: unknown task 'no_such_task'" in text
+    assert "/examples/1/fits: 'fits' lists the tasks an ambiguous request could mean" in text
+    good = tmp_path / "good.yaml"
+    good.write_text("examples:\n  - id: a\n    user: a sandwich\n    category: ambiguous\n"
+                    "    fits: [bacon_and_egg_sandwich, peanut_butter_and_jelly_sandwich]\n", encoding="utf-8")
+    example = load_examples(load_domain("kitchen"), good)[0][0]
+    assert example.fits == ("bacon_and_egg_sandwich", "peanut_butter_and_jelly_sandwich")

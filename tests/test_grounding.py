@@ -629,3 +629,35 @@ def test_a_verb_that_is_also_an_item_name_opening_a_request_is_the_verb():
     barista = load_domain("barista")  # a verb that names no item stays what it was: here an edit word
     added = ground("Could you add a pump of hazelnut to my cappuccino?", barista)
     assert [c["item"] for c in added.changes] == ["hazelnut_syrup"] and added.stray == ()
+
+
+def test_an_answer_that_leaves_the_pick_among_the_offers_to_the_robot_offers_them_again():
+    d = load_domain("household")
+    offer = "I could tidy the living room, vacuum downstairs or take out the rubbish. Which would you like?"
+    offered = ("tidy_the_living_room", "vacuum_downstairs", "take_out_the_rubbish")
+    for text in ("Hmm, what do you think matters most?", "You decide.", "Which one would you do first?"):
+        decision = decide(ground(text, d, previous=offer), d)
+        assert decision is not None and decision.category == "ambiguous" and decision.candidates == offered, text
+    for text in ("Neither, what else is there?", "Hmm, what do you think matters most?"):  # other tasks; no offer
+        previous = None if text.startswith("Hmm") else offer
+        decision = decide(ground(text, d, previous=previous), d)
+        assert decision is None or decision.candidates != offered, text
+
+
+def test_do_before_a_subject_asks_a_question_and_names_no_thing_to_do():
+    d = load_domain("household")
+    assert not ground("What do you think matters most?", d).unknown  # not "do matters most"
+    assert ground("Can you do the ironing?", d).unknown  # "do" as the verb still asks for the thing
+
+
+def test_an_ambiguous_request_naming_items_is_offered_the_tasks_that_use_them():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    d = load_domain("kitchen")
+    with Session("bt_action_plus", d, NoLLM(), calibration=heads_alone("kitchen")) as s:
+        reply = s.send("Something with tomatoes in it.")
+    assert reply.category == "ambiguous" and not reply.done
+    offered = sorted((reply.text.index(t.title), t) for t in d.tasks.values() if t.title in reply.text)
+    uses = ["tomato" in " ".join(f"{st.action} {st.args}" for st in t.steps) for _, t in offered]
+    assert uses == [True, True, True, False]  # the three that use tomatoes, then the likeliest other

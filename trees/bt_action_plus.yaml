@@ -140,7 +140,7 @@ subtrees:
         children:
           - {type: llm_check, name: is ambiguous, prompt: ambiguity, yes_means: ambiguous,
              when_uninformative: fail}
-          - {type: shortlist, name: likely tasks, prompt: task_options, candidates: candidates, least: 3}
+          - {type: shortlist, name: likely tasks, prompt: task_options, candidates: candidates, least: 4}
           - type: llm_text
             name: follow-up question
             prompt: follow_up

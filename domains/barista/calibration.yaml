@@ -96,6 +96,7 @@ examples:
   - id: ambiguous-002
     user: I need caffeine, lots of it.
     category: ambiguous
+    fits: [espresso, americano]
     labels: {physical_request: true}
     note: Any espresso drink fits; the robot should offer some.
   - id: ambiguous-003
@@ -110,24 +111,29 @@ examples:
   - id: ambiguous-005
     user: Is it a latte or a cappuccino that has more foam? I can't choose.
     category: ambiguous
+    fits: [caffe_latte, cappuccino]
     note: Hesitates between two drinks and asks; not an order for both.
   - id: ambiguous-006
     user: the cold one with the uh the thing
     category: ambiguous
+    fits: [iced_caramel_latte]
     note: Garbled and vague; perhaps the iced caramel latte.
   - id: ambiguous-007
     user: Do you have anything without coffee?
     category: ambiguous
+    fits: [hot_chocolate, chai_latte, cup_of_english_breakfast_tea]
     labels: {physical_request: false}
     note: Hot chocolate, chai latte and tea fit; a question about the menu.
   - id: ambiguous-008
     user: A tea, please.
     category: ambiguous
+    fits: [cup_of_english_breakfast_tea, chai_latte]
     labels: {physical_request: true}
     note: '"A tea" could be the English breakfast tea or the chai latte.'
   - id: ambiguous-009
     user: moat car chino
     category: ambiguous
+    fits: [mocha, cappuccino]
     note: Garbled; mocha or cappuccino.
   - id: ambiguous-010
     history:
@@ -135,6 +141,7 @@ examples:
       - robot: I could make a mocha, a hot chocolate or an iced caramel latte. Which would you like?
     user: Hmm, which one would you have?
     category: ambiguous
+    fits: [mocha, hot_chocolate, iced_caramel_latte]
     note: The user still has not chosen after the offers.
 
   # ---------------------------------------------------------------------------------------------------
@@ -301,11 +308,13 @@ examples:
   - id: ambiguous-102
     user: Something sweet and cold, please.
     category: ambiguous
+    fits: [iced_caramel_latte]
     labels: {physical_request: true}
     note: The iced caramel latte fits, maybe others; the robot should offer.
   - id: ambiguous-103
     user: A coffee with milk, whichever you like.
     category: ambiguous
+    fits: [caffe_latte, cappuccino, flat_white]
     labels: {physical_request: true}
     note: Latte, cappuccino and flat white all fit.
   - id: ambiguous-104
@@ -315,6 +324,7 @@ examples:
   - id: ambiguous-105
     user: the chocolatey one uh
     category: ambiguous
+    fits: [mocha, hot_chocolate]
     note: Mocha or hot chocolate.
   - id: modification-101
     user: A mocha made with oat milk.

@@ -105,11 +105,13 @@ examples:
   - id: ambiguous-004
     user: Can you deal with the dishes?
     category: ambiguous
+    fits: [load_and_run_the_dishwasher, clear_the_dining_table]
     labels: {physical_request: true}
     note: Loading the dishwasher or clearing the dining table (or emptying the dishwasher).
   - id: ambiguous-005
     user: Should you do the laundry or the bins first? You decide.
     category: ambiguous
+    fits: [fold_the_laundry, take_out_the_rubbish]
     note: Hesitates between two tasks and leaves the choice to the robot.
   - id: ambiguous-006
     user: the um floor the thing with the
@@ -122,11 +124,13 @@ examples:
   - id: ambiguous-008
     user: Could you help out in the living room?
     category: ambiguous
+    fits: [tidy_the_living_room, put_the_toys_away, vacuum_downstairs]
     labels: {physical_request: true}
     note: Tidying, putting the toys away or vacuuming all fit.
   - id: ambiguous-009
     user: rub bish or dish washer
     category: ambiguous
+    fits: [take_out_the_rubbish, load_and_run_the_dishwasher]
     note: Garbled either/or.
   - id: ambiguous-010
     history:
@@ -134,6 +138,7 @@ examples:
       - robot: I could tidy the living room, vacuum downstairs or take out the rubbish. Which would you like?
     user: Hmm, what do you think matters most?
     category: ambiguous
+    fits: [tidy_the_living_room, vacuum_downstairs, take_out_the_rubbish]
     note: The user still has not chosen after the offers.
 
   # ---------------------------------------------------------------------------------------------------
@@ -301,6 +306,7 @@ examples:
   - id: ambiguous-103
     user: Can you sort out the dishes?
     category: ambiguous
+    fits: [clear_the_dining_table, load_and_run_the_dishwasher]
     labels: {physical_request: true}
     note: Clear the table or run the dishwasher.
   - id: ambiguous-104
@@ -310,6 +316,7 @@ examples:
   - id: ambiguous-105
     user: the uh the floor thing
     category: ambiguous
+    fits: [vacuum_downstairs]
     note: Garbled; vacuuming perhaps.
   - id: modification-101
     user: Wipe the desk, please.

@@ -195,6 +195,7 @@ examples:
   - id: ambiguous-002
     user: I've got a real sweet tooth today.
     category: ambiguous
+    fits: [pancakes_with_maple_syrup_and_berries, peanut_butter_and_jelly_sandwich]
     labels: {physical_request: true}
     note: A rough category; the pancakes and the PB&J both fit.
   - id: ambiguous-003
@@ -213,29 +214,35 @@ examples:
   - id: ambiguous-006
     user: Just a sandwich of some kind, please.
     category: ambiguous
+    fits: [bacon_and_egg_sandwich, peanut_butter_and_jelly_sandwich]
     labels: {physical_request: true}
     note: Two known sandwiches (bacon and egg, peanut butter and jelly); the robot must ask which.
   - id: ambiguous-007
     user: Can I have the, uh, the thing with the eggs?
     category: ambiguous
+    fits: [bacon_and_egg_sandwich, full_english_breakfast, tortilla_with_tomatoes_beans_and_egg_huevos_rancheros]
     labels: {physical_request: true}
     note: Three known tasks contain an egg.
   - id: ambiguous-008
     user: uh the sand wedge with the um bay
     category: ambiguous
+    fits: [bacon_and_egg_sandwich]
     note: Garbled speech; perhaps a sandwich with bacon, but too unclear to act on.
   - id: ambiguous-009
     user: Breakfast, please.
     category: ambiguous
+    fits: [full_english_breakfast, pancakes_with_maple_syrup_and_berries, tortilla_with_tomatoes_beans_and_egg_huevos_rancheros]
     labels: {physical_request: true}
     note: Several known tasks are breakfasts (full English, pancakes, huevos rancheros...).
   - id: ambiguous-010
     user: Hmm, the quesadilla or the huevos rancheros... I can't decide, which one's better?
     category: ambiguous
+    fits: [bean_and_cheese_quesadilla, tortilla_with_tomatoes_beans_and_egg_huevos_rancheros]
     note: Hesitates between two known tasks and asks for advice; not a request for both.
   - id: ambiguous-011
     user: Something with tomatoes in it.
     category: ambiguous
+    fits: [grilled_tomato_and_mushroom_bruschetta, tortilla_with_tomatoes_beans_and_egg_huevos_rancheros, full_english_breakfast]
     labels: {physical_request: true}
   - id: ambiguous-012
     user: Dealer's choice, just make whatever you think is best.
@@ -245,6 +252,7 @@ examples:
   - id: ambiguous-013
     user: could you blue the mushroom no wait the toast thingy
     category: ambiguous
+    fits: [grilled_tomato_and_mushroom_bruschetta, avocado_toast_with_sausage_on_the_side]
     note: Garbled and self-corrected; could be the bruschetta or one of the toasts.
   - id: ambiguous-014
     history:
@@ -254,6 +262,7 @@ examples:
           sausage on the side or the peanut butter and jelly sandwich. Which would you like?
     user: Hmm, I don't know. What would you pick?
     category: ambiguous
+    fits: [grilled_tomato_and_mushroom_bruschetta, avocado_toast_with_sausage_on_the_side, peanut_butter_and_jelly_sandwich]
     note: After the offers the user still has not chosen and asks for a recommendation.
   - id: ambiguous-015
     user: Do you do anything vegetarian?
@@ -266,11 +275,13 @@ examples:
   - id: ambiguous-017
     user: The, um... what was it... the one with the tortilla.
     category: ambiguous
+    fits: [bean_and_cheese_quesadilla, tortilla_with_tomatoes_beans_and_egg_huevos_rancheros]
     labels: {physical_request: true}
     note: Both the quesadilla and the huevos rancheros use a tortilla.
   - id: ambiguous-018
     user: pan pan cake or the um bean
     category: ambiguous
+    fits: [pancakes_with_maple_syrup_and_berries, bean_and_cheese_quesadilla]
     note: Garbled; pancakes or a bean dish, the user has not settled on one.
 
   # ---------------------------------------------------------------------------------------------------

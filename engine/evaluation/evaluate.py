@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import fnmatch
 from collections import Counter, defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -137,6 +137,13 @@ def _unparseable(step: str) -> bool:
     return False
 
 
+def not_offered(text: str, task_ids: Sequence[str], domain: Domain) -> list[str]:
+    """The titles of the tasks that ``text`` does not offer by its title or an alias."""
+    text = text.lower()
+    return [task.title for task in (domain.tasks[t] for t in task_ids)
+            if not any(name.lower() in text for name in (task.title, *task.aliases))]
+
+
 def judge(turn: CaseTurn, reply: Reply, domain: Domain) -> tuple[list[str], list[str]]:
     """(failed expectations, error types) of one reply."""
     e = turn.expect
@@ -149,11 +156,7 @@ def judge(turn: CaseTurn, reply: Reply, domain: Domain) -> tuple[list[str], list
         failures.append(f"executes: expected {e.executes}, got {reply.task or ('a new plan' if reply.plan else 'nothing')}")
     if e.done is not None and reply.done != e.done:
         failures.append(f"done: expected {e.done}, got {reply.done}")
-    text = reply.text.lower()
-    for task_id in e.offers or ():
-        task = domain.tasks[task_id]
-        if not any(name.lower() in text for name in (task.title, *task.aliases)):
-            failures.append(f"offers: '{task.title}' is not offered")
+    failures += [f"offers: '{title}' is not offered" for title in not_offered(reply.text, e.offers or (), domain)]
     if e.plan is not None:
         if plan is None:
             failures.append("plan: no plan was proposed")
@@ -168,7 +171,7 @@ def judge(turn: CaseTurn, reply: Reply, domain: Domain) -> tuple[list[str], list
         declined = reply.category == "infeasible" and not executed and reply.proposal is None
         if declined != e.declines:
             failures.append("declines: expected a decline" if e.declines else "declines: declined unexpectedly")
-    failures += [f"reason: does not mention '{w}'" for w in e.reason_mentions if w.lower() not in text]
+    failures += [f"reason: does not mention '{w}'" for w in e.reason_mentions if w.lower() not in reply.text.lower()]
     for pattern in e.reaches:
         if not any(fnmatch.fnmatchcase(path, pattern) for path, _ in reply.trace):
             failures.append(f"reaches: no node matches {pattern}")

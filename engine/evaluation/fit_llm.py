@@ -42,6 +42,7 @@ class Example:
     category: str | None = None
     task: str | None = None
     labels: dict[str, bool] = field(default_factory=dict, hash=False)
+    fits: tuple[str, ...] = ()  # an ambiguous request's tasks, each to be offered
 
 
 def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Example], Path]:
@@ -55,7 +56,8 @@ def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Exampl
                                 f"(schema: schemas/calibration.schema.json)")
     examples = load_document(path, "calibration", lambda doc: [
         Example(raw["id"], raw["user"], tuple(next(iter(m.items())) for m in raw.get("history", [])),
-                raw.get("category"), raw.get("task"), dict(raw.get("labels", {}))) for raw in doc.data["examples"]],
+                raw.get("category"), raw.get("task"), dict(raw.get("labels", {})), tuple(raw.get("fits", ())))
+        for raw in doc.data["examples"]],
         check=lambda doc: check_examples(doc, domain))
     return examples, path
 

@@ -42,6 +42,9 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     decision on its own, but the edit to propose once another scorer has decided the request is a change.
     """
     g = grounding
+    if 1 < len(g.offered) <= 4 and not (g.tasks or g.items or g.changes or g.quantities or g.unknown) and \
+            g.option is None and _asks_for_a_pick(g):
+        return Decision("ambiguous", candidates=tuple(g.offered))  # "which one would you have?"
     if g.doubts and not lenient and not _plain_as_it_is(g, domain):
         return None
     over = _over_limit(g, domain)
@@ -343,6 +346,17 @@ def _edit_over_bounds(edit: Edit, domain: Domain, said: dict[str, str]) -> str |
             if wanted > bound:
                 return _too_many(wanted, said.get(item) or item.replace("_", " "), bound, stocked)
     return None
+
+
+PICK_WORDS = {"which", "whichever", "decide", "choose", "pick", "recommend", "suggest"}
+OTHERS = {"neither", "none", "nothing", "else", "other", "others", "different", "instead"}
+
+
+def _asks_for_a_pick(grounding: Grounding) -> bool:
+    """Whether an answer to the robot's offers leaves the pick among them to the robot ("which one would you
+    have?", "you decide", "what do you think?"), not asking for other tasks ("neither, what else is there?")."""
+    said = set(tokenize(grounding.text))
+    return not said & OTHERS and bool(said & PICK_WORDS or {"you", "think"} <= said)
 
 
 def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:

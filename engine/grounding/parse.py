@@ -354,6 +354,8 @@ def _request_frames(parse: _Parse) -> None:
         nxt = labels[i + 1].word if i + 1 < len(labels) else ""
         if lab.kind == "verb" and _perfect(lab.word, nxt):
             continue  # "we have finished eating": a tense, not a request to have something
+        if lab.kind == "verb" and lab.word in ("do", "does", "did") and nxt in ("you", "i", "we", "they", "he", "she"):
+            continue  # "what do you think matters most?": asks a question, not to do something
         if lab.kind == "verb":
             verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
             first = i + 1

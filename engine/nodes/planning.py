@@ -8,6 +8,7 @@ import zlib
 from py_trees.common import Status
 
 from ..domain.plan import check_plan, parse_plan
+from ..domain.planner import Planner
 from ..grounding.words import overlap_words
 from ..registry import Port
 from ..runtime.conformal import average, prediction_set
@@ -126,7 +127,10 @@ def task_probabilities(node: EngineBehaviour, top_k: int | None):
                        "description": "Offer at most this many tasks."},
               "qhat": KNOWNO_QHAT},
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
-      ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),), llm=True,
+      ports=(Port("candidates", "out", "The tasks to offer, most likely first.", "candidates"),
+             Port("grounding", "in", "The grounding written by ground_request: when the request names items "
+                                     "but no task, the tasks that use them (and not those it leaves out) "
+                                     "come first.", "grounding")), llm=True,
       answers="letter")
 class Shortlist(EngineBehaviour):
     """``shortlist``: the tasks the request most likely means, to offer by name."""
@@ -137,12 +141,34 @@ class Shortlist(EngineBehaviour):
         ranked = [t for t in sorted(probs, key=probs.get, reverse=True) if t is not None]
         kept = [t for t in prediction_set(probs, qhat) if t is not None]
         least, most = self.params.get("least", 2), self.params.get("most", 4)
+        fitting = using_what_is_named(ranked, self.read("grounding") or {}, domain)
+        if fitting and len(fitting) < len(ranked):  # the tasks that use what it names come first
+            ranked, kept = fitting + [t for t in ranked if t not in fitting], fitting
         chosen = [t for t in ranked if t in kept][:most]
         chosen += [t for t in ranked if t not in chosen][:max(0, least - len(chosen))]
         self.write("candidates", [task_dict(domain.tasks[t]) for t in chosen])
         self.runtime.note(self, scorer=scorer, qhat_source=source,
                           shortlist=[domain.tasks[t].title for t in chosen])
         return Status.SUCCESS
+
+
+def using_what_is_named(tasks: list[str], grounding: dict, domain) -> list[str]:
+    """Of ``tasks``, in order, those whose steps use every item a request names without naming a task ("the
+    one with the lid", "something with ice") and none it leaves out ("anything without X"); empty when the
+    request names a task or no item."""
+    if grounding.get("tasks"):
+        return []
+    removed = {c["item"] for c in grounding.get("changes", []) if c.get("op") == "remove" and c.get("item")}
+    wanted = set(grounding.get("items", [])) - removed
+    if not wanted and not removed:
+        return []
+    fitting = []
+    for task in tasks:
+        planner = Planner(domain, task)
+        if all(planner.mentions(planner.base, i) for i in wanted) and \
+                not any(planner.mentions(planner.base, i) for i in removed):
+            fitting.append(task)
+    return fitting
 
 
 @leaf("validate_plan", "condition",

@@ -246,4 +246,10 @@ def check_examples(doc: Any, domain: Any) -> list[ConfigError]:
         if task is not None and task not in domain.tasks:
             errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
                                     did_you_mean(task, domain.tasks)))
+        errors += [doc.error(f"/examples/{index}/fits/{k}", f"unknown task '{t}'", did_you_mean(t, domain.tasks))
+                   for k, t in enumerate(raw.get("fits", ())) if t not in domain.tasks]
+        if raw.get("fits") and raw.get("category", "ambiguous") != "ambiguous":
+            errors.append(doc.error(f"/examples/{index}/fits", "'fits' lists the tasks an ambiguous request "
+                                    f"could mean, but this example is '{raw['category']}'",
+                                    "set category: ambiguous, or remove 'fits'"))
     return errors

@@ -265,7 +265,9 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
     """The tree itself on the domain's calibration examples, each decided by heads fitted without its fold
     (and without the LLM, which writes nothing either, as on the offline default): the share whose reply has
     the example's category (and, for a clear request, runs its task; for a change, proposes a plan that
-    checks). Answers to a proposal are left out (their plan is not in the example)."""
+    checks; for an ambiguous one, offers the tasks it ``fits``). Answers to a proposal are left out (their
+    plan is not in the example)."""
+    from ..evaluation.evaluate import not_offered
     from ..evaluation.fit_llm import load_examples as _load
     from ..runtime.session import Session
 
@@ -292,7 +294,8 @@ def tree_accuracy(tree: Any, domain: Domain, *, k: int = FOLDS, seed: int = 0,
                 reply = session.send(example.user)
             right = reply.category == example.category and (example.category != "clear" or
                                                             reply.task == example.task) and \
-                (example.category != "modification" or bool(reply.proposal) and not reply.proposal_problems)
+                (example.category != "modification" or bool(reply.proposal) and not reply.proposal_problems) \
+                and not not_offered(reply.text, example.fits, domain)
             hits.setdefault(example.category, []).append(right)
             if not right and misses is not None:
                 misses.append((example.id, example.user, example.category, reply.category, reply.text[:90]))

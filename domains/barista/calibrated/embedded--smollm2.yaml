@@ -2,8 +2,8 @@
 model: embedded/smollm2
 domain: barista
 epsilon: 0.15
-date: '2026-12-15'
-data_hash: 64660ad100185d4a
+date: '2026-12-20'
+data_hash: 5ba9158c2af16631
 nodes:
   user_agrees:
     threshold: 0.466927

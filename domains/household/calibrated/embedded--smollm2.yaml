@@ -2,8 +2,8 @@
 model: embedded/smollm2
 domain: household
 epsilon: 0.15
-date: '2026-12-15'
-data_hash: 48e5ce686b0a3ab4
+date: '2026-12-20'
+data_hash: 8578d6768b1ded39
 nodes:
   user_agrees:
     threshold: 0.477472

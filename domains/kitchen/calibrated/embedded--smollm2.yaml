@@ -2,8 +2,8 @@
 model: embedded/smollm2
 domain: kitchen
 epsilon: 0.15
-date: '2026-12-12'
-data_hash: 9842ff2a6e86e4e8
+date: '2026-12-20'
+data_hash: dcf6dced19145bb5
 nodes:
   user_agrees:
     threshold: 0.435803
@@ -103,3 +103,4 @@ knowno:
     set_size: 9.9714
     help_rate: 1.0
 objective: balanced_accuracy
+texts: {}
