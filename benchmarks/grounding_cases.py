@@ -153,7 +153,8 @@ ABSTAIN = [
     ("what can you make?", None), ("do you have cheese?", None), ("what is in the full english breakfast?", None),
     ("is the bruschetta vegetarian?", None), ("how long do pancakes take?", None),
     ("I'm hungry", None), ("surprise me", None), ("something nice", None),
-    ("whatever you think is best", None), ("I'd like something", None), ("anything with eggs", None),
+    ("whatever you think is best", None), ("I'd like something", None),
+    ("anything with eggs", ("ambiguous", [BAE, FEB, HUE])),  # the tasks that use eggs
     ("asdf qwer", None), ("uh the um", None), ("blorp zing", None), ("the the the", None),
     ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
     ("a vegan bacon and egg sandwich", None),

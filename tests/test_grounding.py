@@ -660,4 +660,32 @@ def test_an_ambiguous_request_naming_items_is_offered_the_tasks_that_use_them():
     assert reply.category == "ambiguous" and not reply.done
     offered = sorted((reply.text.index(t.title), t) for t in d.tasks.values() if t.title in reply.text)
     uses = ["tomato" in " ".join(f"{st.action} {st.args}" for st in t.steps) for _, t in offered]
-    assert uses == [True, True, True, False]  # the three that use tomatoes, then the likeliest other
+    assert uses == [True, True, True]  # the three that use tomatoes, and no other
+    from engine.nodes.planning import using_what_is_named  # what the shortlist offers first
+
+    every = list(d.tasks)
+    assert using_what_is_named(every, ground("Anything savoury with tomatoes?", d).as_dict(), d) == [
+        "full_english_breakfast", "tortilla_with_tomatoes_beans_and_egg_huevos_rancheros",
+        "grilled_tomato_and_mushroom_bruschetta"]
+    assert "full_english_breakfast" not in using_what_is_named(every, ground("Something without beans?", d).as_dict(), d)
+    assert using_what_is_named(every, ground("The pancakes with tomatoes", d).as_dict(), d) == []  # names a task
+
+
+@pytest.mark.parametrize("text, candidates", [
+    ("The, um... what was it... the one with the tortilla.",  # a description by what it has, not an add
+     ("tortilla_with_tomatoes_beans_and_egg_huevos_rancheros", "bean_and_cheese_quesadilla")),
+    ("Hmm, the quesadilla or the huevos rancheros... I can't decide, which one's better?",  # "better" no batter
+     ("bean_and_cheese_quesadilla", "tortilla_with_tomatoes_beans_and_egg_huevos_rancheros")),
+])
+def test_a_request_between_tasks_is_ambiguous_among_them(text, candidates):
+    decision = decide(ground(text, KITCHEN), KITCHEN)
+    assert decision is not None and decision.category == "ambiguous" and decision.candidates == candidates
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("Could you take the dog for a walk?", "I don't know how to take the dog for a walk"),
+    ("I'll take a latte.", "I don't know how to make a latte"),  # the user's "take" orders it
+])
+def test_take_asks_for_a_thing_and_the_decline_says_what(text, reason):
+    decision = decide(ground(text, KITCHEN), KITCHEN)
+    assert decision is not None and decision.category == "infeasible" and decision.reason == reason

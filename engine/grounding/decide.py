@@ -45,12 +45,17 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     if 1 < len(g.offered) <= 4 and not (g.tasks or g.items or g.changes or g.quantities or g.unknown) and \
             g.option is None and _asks_for_a_pick(g):
         return Decision("ambiguous", candidates=tuple(g.offered))  # "which one would you have?"
+    named = list(dict.fromkeys(m.task for m in g.tasks))
+    if len(named) > 1 and g.joined in ("or", "either") and not (g.changes or g.quantities or g.unknown):
+        return Decision("ambiguous", candidates=tuple(named))  # "X or Y? I can't decide": whatever else it says
+    described = _described_by_items(g, domain)
+    if described:
+        return Decision("ambiguous", candidates=described)
     if g.doubts and not lenient and not _plain_as_it_is(g, domain):
         return None
     over = _over_limit(g, domain)
     if over:
         return Decision("infeasible", reason=over)
-    named = list(dict.fromkeys(m.task for m in g.tasks))
     if g.unknown:
         u = g.unknown[0]
         reason = (f"I don't have {u['text']}" if u["slot"] == "edit"
@@ -136,6 +141,35 @@ def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
         for item, amount in (*consumes.items(), *produces.items()):
             amounts[item] = max(amounts.get(item, 0), amount)
     return amounts
+
+
+def tasks_using(items: Sequence[str], domain: Domain, tasks: Sequence[str] | None = None,
+                without: Sequence[str] = ()) -> list[str]:
+    """Of ``tasks`` (default: all, in the domain's order), those whose steps use or make every one of
+    ``items`` and none of ``without``."""
+    found = []
+    for task_id in domain.tasks if tasks is None else tasks:
+        task = domain.tasks[task_id]
+        used = set(_task_args(task, domain)) | set(_task_amounts(task, domain))
+        if set(items) <= used and not used & set(without):
+            found.append(task_id)
+    return found
+
+
+REFERRING = {"one", "ones", "thing", "things", "thingy", "stuff", "something", "anything"}
+
+
+def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
+    """The two to four tasks a request naming no task describes by what they have ("the one with the lid",
+    "something with ice in it"): the tasks using every item after "<one/thing> with"."""
+    toks = tokenize(g.text)
+    if g.tasks or g.unknown or g.quantities and not any(t in REFERRING for t in toks) or \
+            any(c.get("op") != "add" for c in g.changes) or \
+            not any(w == "with" and k and toks[k - 1] in REFERRING for k, w in enumerate(toks)):
+        return ()
+    items = [c["item"] for c in g.changes] or list(g.items)
+    found = tasks_using(items, domain) if items else []
+    return tuple(found) if 2 <= len(found) <= 4 else ()
 
 
 def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:

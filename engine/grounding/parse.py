@@ -357,7 +357,9 @@ def _request_frames(parse: _Parse) -> None:
         if lab.kind == "verb" and lab.word in ("do", "does", "did") and nxt in ("you", "i", "we", "they", "he", "she"):
             continue  # "what do you think matters most?": asks a question, not to do something
         if lab.kind == "verb":
-            verb = lab.word if lab.word in DOING_VERBS or stem(lab.word) in parse.lex.verbs else "make"
+            ordering = any(labels[k].word in ("i", "we") for k in range(max(0, i - 2), i))  # "I'll take a kite"
+            verb = lab.word if (lab.word in DOING_VERBS and not ordering) or stem(lab.word) in parse.lex.verbs \
+                else "make"
             first = i + 1
         elif nxt in DETERMINERS | {"me", "us"} and parse.toks[0] not in WH | AUX_QUESTION:
             # an imperative: "mow the lawn" (not "is it going to rain this afternoon?")

@@ -23,15 +23,15 @@ FILLER = {
     "there", "here", "one", "ones", "up", "top", "side", "added", "well", "as", "bit", "little", "portion",
     "serving", "piece", "lot", "lots", "time", "kind", "if", "mind", "much", "very", "robot", "exactly",
     "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once", "amount", "quantity",
-    "helping",
+    "helping", "better", "best",
 } | DETERMINERS
 # Words that count an item in its own units ("two slices of cake", "three scoops of ice cream"), read as filler
 # (stemmed) unless the domain names them as an item.
 MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet", "spoon",
             "spoonful", "teaspoon", "tablespoon", "pump", "splash", "dash", "pinch", "handful", "dollop", "knob"}
-REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order",
+REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order", "take",
                  "need", "grab", "fancy"}
-DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab"}
+DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab", "take"}
 WH = {"what", "which", "how", "why", "when", "where", "who", "whose"}
 AUX_QUESTION = {"do", "does", "did", "is", "are", "was", "were", "has", "have", "am"}
 NEGATIONS = {"not", "never", "nothing", "none", "cancel", "stop", "nevermind", "nope"}

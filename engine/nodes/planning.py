@@ -8,7 +8,7 @@ import zlib
 from py_trees.common import Status
 
 from ..domain.plan import check_plan, parse_plan
-from ..domain.planner import Planner
+from ..grounding.decide import tasks_using
 from ..grounding.words import overlap_words
 from ..registry import Port
 from ..runtime.conformal import average, prediction_set
@@ -158,17 +158,9 @@ def using_what_is_named(tasks: list[str], grounding: dict, domain) -> list[str]:
     request names a task or no item."""
     if grounding.get("tasks"):
         return []
-    removed = {c["item"] for c in grounding.get("changes", []) if c.get("op") == "remove" and c.get("item")}
-    wanted = set(grounding.get("items", [])) - removed
-    if not wanted and not removed:
-        return []
-    fitting = []
-    for task in tasks:
-        planner = Planner(domain, task)
-        if all(planner.mentions(planner.base, i) for i in wanted) and \
-                not any(planner.mentions(planner.base, i) for i in removed):
-            fitting.append(task)
-    return fitting
+    removed = [c["item"] for c in grounding.get("changes", []) if c.get("op") == "remove" and c.get("item")]
+    wanted = [i for i in grounding.get("items", []) if i not in removed]
+    return tasks_using(wanted, domain, tasks, without=removed) if wanted or removed else []
 
 
 @leaf("validate_plan", "condition",
