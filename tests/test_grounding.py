@@ -689,3 +689,18 @@ def test_a_request_between_tasks_is_ambiguous_among_them(text, candidates):
 def test_take_asks_for_a_thing_and_the_decline_says_what(text, reason):
     decision = decide(ground(text, KITCHEN), KITCHEN)
     assert decision is not None and decision.category == "infeasible" and decision.reason == reason
+
+
+@pytest.mark.parametrize("text, named", [
+    ("Could you help me with the laundry?", False),  # help in general: ask, never propose the first fit
+    ("Could you help me fold the laundry?", True),  # help doing the task named
+    ("A coffee with milk, whichever you like.", False),
+    ("Tidy the living room, please.", True),
+])
+def test_a_vague_verb_keeps_a_best_reading_from_being_proposed_at_once(text, named):
+    from engine.nodes.grounding import _names_its_task
+
+    d = load_domain("barista" if "coffee" in text else "household")
+    g = ground(text, d)
+    reading = decide(g, d, lenient=True)
+    assert (reading is not None and _names_its_task(g, reading, d)) is named

@@ -12,7 +12,7 @@ from typing import Any
 from .lexicon import Lexicon
 from .words import (
     DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
-    TALK, VAGUE, WH, similarity, stem, verb_base)
+    TALK, WH, is_vague, similarity, stem, verb_base)
 
 
 @dataclass
@@ -155,9 +155,11 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
         return "punct"
     if word in ("and", "or", "but", "either", "nor"):
         return "conj"
-    for kind, words in (("wh", WH), ("neg", NEGATIONS), ("vague", VAGUE), ("talk", TALK)):
+    for kind, words in (("wh", WH), ("neg", NEGATIONS), ("talk", TALK)):
         if word in words:
             return kind
+    if is_vague(toks, i):
+        return "vague"
     after_determiner = i > 0 and _counts_or_determines(toks[i - 1])
     # "this place", "the order", "six spoons": a noun
     verb = verb_base(word, REQUEST_VERBS | lex.verbs) or s in lex.verbs

@@ -40,7 +40,20 @@ TALK = {"tell", "say", "sing", "explain", "show", "teach", "remind", "ask", "tal
         # words about the conversation itself ("what are my options?"), not things asked for
         "option", "options", "choice", "choices", "alternative", "alternatives"}
 VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "things", "surprise", "usual",
-         "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort"}
+         "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort", "whichever",
+         "deal"}
+HELPING = {"out", "with", "around"}  # "help out", "help with the dishes": a wish for help in general
+
+
+def is_vague(toks: list[str], k: int) -> bool:
+    """Whether the word at ``k`` makes a request vague: a word of ``VAGUE``, or "help" asking for help in
+    general ("could you help out?", "help me with the dishes"; not "help me fold the laundry")."""
+    if toks[k] != "help":
+        return toks[k] in VAGUE
+    rest = [w for w in toks[k + 1:k + 3] if w not in ("me", "us")]
+    return not rest or rest[0] in HELPING | PUNCT
+
+
 # Adjectives that describe a thing rather than name another one ("green pears" may be the pears there are,
 # or a kind the domain lacks): before a known item they make grounding unsure, never decline.
 DESCRIPTIVE = {"red", "green", "yellow", "orange", "brown", "white", "black", "purple", "pink", "golden", "ripe",

@@ -9,7 +9,7 @@ from ..grounding import Decision, decide, ground, similarity, sound, stem, token
 from ..grounding.actions import action_verbs, verb_forms
 from ..grounding.decide import asks_about_something_else, asks_for_options, social
 from ..grounding.lexicon import lexicon
-from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE
+from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE, is_vague
 from ..registry import Port
 from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
@@ -68,8 +68,9 @@ def _names_its_task(grounding, decision: Decision, domain) -> bool:
     """Whether a best reading rests on the task the message names (not on an analogy) and the message has no
     vague word ("something with nuts"), so that it may be proposed before any check is asked."""
     vague = VAGUE | lexicon(domain).vague
+    toks = tokenize(grounding.text)
     return decision.task in {m.task for m in grounding.tasks} and \
-        not any(t in vague or stem(t) in vague for t in tokenize(grounding.text))
+        not any(is_vague(toks, k) or stem(t) in vague for k, t in enumerate(toks))
 
 
 def _named_in_part(grounding) -> dict | None:

@@ -18,7 +18,7 @@ import numpy as np
 from ..domain import Domain, Task
 from ..grounding import decide, ground, lexicon, stem, tokenize
 from ..grounding.lexicon import unknown_word
-from ..grounding.words import AUX_QUESTION, DETERMINERS, FILLER, GLUE, TALK, VAGUE, WH
+from ..grounding.words import AUX_QUESTION, DETERMINERS, FILLER, GLUE, TALK, WH, is_vague
 from .encoder import Encoder
 from .intent import read_intent
 
@@ -101,7 +101,7 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             count(len(g.changes)), count(len(g.quantities)), count(len(g.unknown)), count(len(g.stray)),
             count(len(g.doubts)), float(g.option is not None), float(bool(g.offered)),
             *(float(decision is not None and decision.category == d) for d in DECISIONS), float(decision is None),
-            float(question), count(sum(t in VAGUE for t in words)),
+            float(question), count(sum(is_vague(toks, k) for k in range(len(toks)))),
             (sum(c in texts.catalogue for c in content) / len(content)) if content else 0.0,
             math.log1p(len(words)) / 3, *intent.features(), count(len(outside)),
             count(sum(t in TALK for t in words)), count(sum(t in SOCIAL for t in words)),
