@@ -704,3 +704,10 @@ def test_a_vague_verb_keeps_a_best_reading_from_being_proposed_at_once(text, nam
     g = ground(text, d)
     reading = decide(g, d, lenient=True)
     assert (reading is not None and _names_its_task(g, reading, d)) is named
+
+
+def test_it_after_a_statement_is_a_thing_beyond_the_domain_when_no_action_of_it_is_asked_for():
+    d = load_domain("household")
+    leak = decide(ground("The bathroom tap is leaking, can you fix it?", d), d)  # "tap": a word of its texts
+    assert leak is not None and leak.category == "infeasible" and leak.reason == "I don't know how to fix the bathroom tap"
+    assert not ground("The bins are full, can you do them?", d).unknown  # "do" may ask for a known task

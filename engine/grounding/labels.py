@@ -229,13 +229,16 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     return {"count": count, "modifier": modifier} if count is not None or modifier else None
 
 
-def unknown_head(chunk: list[Label], toks: list[str], openers: Mapping[str, AbstractSet[str]]) -> dict | None:
+def unknown_head(chunk: list[Label], toks: list[str], openers: Mapping[str, AbstractSet[str]],
+                 ends: AbstractSet[str] = frozenset({"unknown"})) -> dict | None:
     """The thing asked for when a phrase ends on a word the domain does not know ("the garden walls", "my car
     keys", "a paper kite box"): its last word says what the thing is, the words before only which one.
     Not where the word before it begins a longer item name whose next word begins with the same letter
-    (``openers``: "paper" -> "towel"), as a misheard end of that name ("paper tower") is as likely."""
+    (``openers``: "paper" -> "towel"), as a misheard end of that name ("paper tower") is as likely.
+    ``ends``: the kinds of last word that make it a thing the domain lacks (also "vocab": a word of its texts
+    that names none of its items, where no action of the domain is asked for)."""
     content = [k for k, lab in enumerate(chunk) if lab.kind != "filler"]
-    if not content or chunk[content[-1]].kind != "unknown" or \
+    if not content or chunk[content[-1]].kind not in ends or \
             any(chunk[k].kind not in ("unknown", "vocab", "taskword", "itemword", "item") for k in content):
         return None
     head = chunk[content[-1]].word

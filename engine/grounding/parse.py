@@ -374,7 +374,8 @@ def _request_frames(parse: _Parse) -> None:
         while first < len(labels) and labels[first].word in ("me", "us", "you", "myself"):
             first += 1
         if lab.kind == "verb" and first < len(labels) and labels[first].word in ("it", "them"):
-            said = _antecedent(parse, i)  # "The shed door is stuck, can you fix it?"
+            said = _antecedent(parse, i, stem(lab.word) not in parse.lex.verbs and lab.word not in FETCHING)
+            # "The shed door is stuck, can you fix it?"
             if said:
                 lab.used = True
                 parse.unknown.append({"text": said["unknown"], "slot": "request", "verb": verb,
@@ -403,9 +404,15 @@ def _request_frames(parse: _Parse) -> None:
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
 
 
-def _antecedent(parse: _Parse, before: int) -> dict | None:
+FETCHING = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "order", "need", "grab", "fancy",
+            "take", "do"}  # request verbs that may ask for a known thing ("the bins are full, can you do them?")
+
+
+def _antecedent(parse: _Parse, before: int, beyond: bool = False) -> dict | None:
     """The unknown thing a statement before label ``before`` is about ("the shed door is stuck, ... fix it"):
-    the last "<determiner> ... <is/are/was/were>" there whose words end on one the domain lacks."""
+    the last "<determiner> ... <is/are/was/were>" there whose words end on one the domain lacks (``beyond``:
+    the verb is no action of the domain, so a word of its texts that names no item is such a thing too)."""
+    ends = frozenset({"unknown", "vocab"} if beyond else {"unknown"})
     labels = parse.labels
     found = None
     before = min(before, ITEM_WORDS)  # like item names, looked for in the first 400 words (each is a scan)
@@ -416,7 +423,7 @@ def _antecedent(parse: _Parse, before: int) -> dict | None:
         while j < before and labels[j].kind != "punct" and labels[j].word not in BE:
             j += 1
         if j < before and labels[j].word in BE and j > k + 1:
-            found = unknown_head(labels[k:j], parse.toks, parse.lex.item_openers) or found
+            found = unknown_head(labels[k:j], parse.toks, parse.lex.item_openers, ends) or found
     return found
 
 
