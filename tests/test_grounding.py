@@ -711,3 +711,10 @@ def test_it_after_a_statement_is_a_thing_beyond_the_domain_when_no_action_of_it_
     leak = decide(ground("The bathroom tap is leaking, can you fix it?", d), d)  # "tap": a word of its texts
     assert leak is not None and leak.category == "infeasible" and leak.reason == "I don't know how to fix the bathroom tap"
     assert not ground("The bins are full, can you do them?", d).unknown  # "do" may ask for a known task
+
+
+def test_leave_the_item_where_it_is_leaves_it_out_and_asks_no_question():
+    d = load_domain("household")
+    decision = decide(ground("Tidy the living room, but leave the books where they are.", d), d)
+    assert decision is not None and decision.category == "modification" and decision.edit.remove == ("books",)
+    assert "a question" in ground("Where are the books?", d).doubts

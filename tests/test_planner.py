@@ -37,6 +37,16 @@ def test_remove_drops_what_only_serves_the_item():
         "cook_pancakes(3)", "place_on_plate(cooked_pancakes, 3)", "place_on_plate(maple_syrup, 1)", "serve()"]
 
 
+def test_remove_keeps_what_comes_after_a_step_that_gives_a_stocked_thing_back():
+    # put_away gives the basket space back: that is no product of the books, so the later steps stay
+    household = load_domain("household")
+    plan = apply_edit(Edit("tidy_the_living_room", remove=("books",)), household)
+    names = [c.split("(")[0] for c in plan.steps]
+    assert "pick_up(books, 3)" not in plan.steps and "pick_up(shoes, 2)" in plan.steps
+    assert names[-1] == "return_to_dock" and "vacuum_floor" in names
+    assert check_plan(plan, household).valid
+
+
 def test_remove_puts_the_base_where_the_topping_was():
     assert steps(Edit("peanut_butter_and_jelly_sandwich", remove=("jelly",))) == [
         "toast_bread(2)", "spread_on_bread(peanut_butter)", "combine_breads(toasted_bread, peanut_butter_toast)",

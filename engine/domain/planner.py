@@ -203,6 +203,7 @@ class Planner:
                 kept.append(step)
                 continue
             if uses:  # what it made from the item is gone too, or replaced by its one other made input
+                made = [i for i in made if self.domain.items[i].stock == 0]  # not a stocked thing given back
                 others = [i for i, v in net.items() if v < 0 and i not in gone and self.domain.items[i].stock == 0]
                 for thing in made:
                     if len(others) == 1:

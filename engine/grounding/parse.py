@@ -427,6 +427,14 @@ def _antecedent(parse: _Parse, before: int, beyond: bool = False) -> dict | None
     return found
 
 
+def _where_it_is(labels: list[Label], i: int) -> bool:
+    """Whether the question word at ``i`` opens a clause saying where something is ("leave the books where
+    they are"), not a question."""
+    after = [lab.word for lab in labels[i + 1:i + 3]]
+    return i > 0 and labels[i].word == "where" and len(after) == 2 and \
+        after[0] in ("it", "they", "he", "she", "we", "you", "i") and after[1] in BE
+
+
 def _lone_word(chunk: list[Label], thing: dict) -> bool:
     """One unknown word with no article, number or other word before it ("can you make <name>?"): maybe a name the
     catalogue calls otherwise, a misheard known name or a kind of thing, as likely as something it lacks."""
@@ -451,7 +459,8 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
         if lab.word in CHATTER or lab.word in AS_IS and after is not None and after.kind == "task":
             continue  # "Morning! A latte for me", "the usual one": words around a request, or "as it is"
         if lab.kind in ("wh",):
-            parse.doubts.append("a question")
+            if not _where_it_is(labels, i):
+                parse.doubts.append("a question")
         elif lab.kind in ("neg", "vague", "talk"):
             parse.doubts.append(f"'{lab.word}'")
         elif lab.kind == "item" and any(m.start < lab.start < m.end for m in mentions):

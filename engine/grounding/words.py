@@ -71,7 +71,8 @@ NUMBERS = {w: n for n, w in enumerate(UNITS)} | {"thirty": 30, "forty": 40, "fif
 MULTIPLIERS = {"hundred": 100, "thousand": 1000}
 # Edit words, longest first; the value is the operation (see _apply).
 OPS = {("with", "out"): "remove", ("heavy", "on"): "more", ("loads", "of"): "more", ("lots", "of"): "more",
-       ("hold", "the"): "remove", ("leave", "out"): "remove", ("leave", "off"): "remove", ("instead", "of"): "instead",
+       ("hold", "the"): "remove", ("leave", "out"): "remove", ("leave", "off"): "remove", ("leave", "the"): "remove",
+       ("instead", "of"): "instead",
        ("rather", "than"): "instead", ("twice", "the"): "double", ("half", "the"): "half",
        ("topped", "with"): "add", ("without",): "remove", ("no",): "remove", ("hold",): "remove",
        ("minus",): "remove", ("skip",): "remove", ("except",): "remove", ("with",): "add", ("add",): "add",
