@@ -718,3 +718,9 @@ def test_leave_the_item_where_it_is_leaves_it_out_and_asks_no_question():
     decision = decide(ground("Tidy the living room, but leave the books where they are.", d), d)
     assert decision is not None and decision.category == "modification" and decision.edit.remove == ("books",)
     assert "a question" in ground("Where are the books?", d).doubts
+
+
+def test_a_task_named_in_part_that_has_the_item_named_is_read_before_a_swap_into_another():
+    d = load_domain("household")
+    reading = decide(ground("The kids left their toys everywhere, can you put them away?", d), d, lenient=True)
+    assert reading is not None and (reading.category, reading.task) == ("clear", "put_the_toys_away")

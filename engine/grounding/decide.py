@@ -271,15 +271,17 @@ def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ..
     """A request naming no task, but part of one (its verb, say) and an item that can take the place of one
     of that task's items (another surface for the one the task wipes): that task, with the item swapped in. The first such task in the order grounding found them; none when there is none."""
     named = [i for i in g.items if i in domain.items]
+    covering = [t for t in dict.fromkeys([*g.partial, *g.heads]) if named and
+                set(named) <= set(_task_args(domain.tasks[t], domain)) | set(_task_amounts(domain.tasks[t], domain))]
+    if len(covering) == 1:  # the one task named in part that has what the message names: no swap needed
+        return covering, g.changes
     fits = {}
     for task_id in dict.fromkeys([*g.partial, *g.heads] or domain.tasks):
         swaps = [(old, new) for new in named if (old := _placeholder(new, task_id, domain))]
         if swaps:
             fits[task_id] = swaps
-    if not fits:  # no swap: the one task named in part whose items cover what the message names, if one
-        covering = [t for t in dict.fromkeys([*g.partial, *g.heads]) if named and
-                    set(named) <= set(_task_args(domain.tasks[t], domain)) | set(_task_amounts(domain.tasks[t], domain))]
-        return (covering, g.changes) if len(covering) == 1 else ([], g.changes)
+    if not fits:
+        return [], g.changes
     if len(fits) != 1:  # several tasks it could be: no reading
         return [], g.changes
     task_id, swaps = next(iter(fits.items()))
