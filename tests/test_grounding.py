@@ -469,6 +469,7 @@ def test_a_question_about_what_there_is_asks_for_options(text, asks):
     ("kitchen", "Is it going to rain this afternoon?", True),  # "rain this afternoon" is no imperative
     # a question after a time, place, person or amount, whatever words of the domain it uses
     ("barista", "What time does the café close today?", True), ("barista", "How long have you worked here?", True),
+    ("barista", "What time do you close?", True),  # not a question about what there is to choose
     ("household", "Where should I start with the chores?", False),  # asks what to do
     ("barista", "When you can, could you make me something warm?", False),  # a request inside it
     ("barista", "Why not something warm?", False),  # a suggestion

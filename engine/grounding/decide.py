@@ -428,6 +428,8 @@ def asks_for_options(grounding: Grounding) -> str | None:
     if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
         return None
     toks = [t for t in tokenize(g.text) if t not in PUNCT]
+    if _asks_after_a_fact(toks):  # "what time do you close?" asks for no choice
+        return None
     after = toks[toks.index("what"):] if "what" in toks else []
     if any(t in CHOICES for t in toks) or "you" in after and any(t in OFFERING for t in after):
         return "catalogue"
