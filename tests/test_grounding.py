@@ -725,3 +725,17 @@ def test_a_task_named_in_part_that_has_the_item_named_is_read_before_a_swap_into
     d = load_domain("household")
     reading = decide(ground("The kids left their toys everywhere, can you put them away?", d), d, lenient=True)
     assert reading is not None and (reading.category, reading.task) == ("clear", "put_the_toys_away")
+
+
+def test_a_task_named_only_in_part_beside_another_is_asked_about_before_it_runs():
+    from engine.nodes.grounding import GroundingAccounts
+
+    d = load_domain("barista")
+
+    def loose(text):
+        ports = {"grounding": ground(text, d).as_dict(), "task": "cup_of_english_breakfast_tea"}
+        node = type("Node", (), {"read": staticmethod(ports.get), "runtime": type("R", (), {"domain": d})})()
+        return GroundingAccounts.loose_ends(node)  # the guard's own reading, on a stand-in for its ports
+
+    assert loose("A tea, please.")["unnamed"] == ["chai_latte"]  # "tea" also names the chai latte in part
+    assert loose("A cup of English breakfast tea, please.")["unnamed"] == []  # named in full

@@ -203,7 +203,8 @@ class GroundingAccounts(EngineBehaviour):
         named = mentioned | set(g.get("partial", [])) | set(g.get("heads", []))
         return {"stray": strays, "doubts": list(g.get("doubts", [])), "edit_words": ops,
                 "only": _only_some(g.get("text", ""), steps, self.runtime.domain),
-                "unnamed": [] if task_id in named else [str(task_id)],
+                "unnamed": ([] if task_id in named else [str(task_id)]) +
+                           ([] if task_id in mentioned else sorted(named - {task_id})),  # others it may be
                 "tasks": sorted(mentioned - {task_id}),
                 "unknown": [u["text"] for u in g.get("unknown", [])],
                 "items": [i for i in g.get("items", []) if i not in used],
