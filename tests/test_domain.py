@@ -564,7 +564,19 @@ def test_a_task_title_that_says_what_to_do_is_told_from_one_that_names_a_thing()
 
     household, kitchen = load_domain("household"), load_domain("kitchen")
     assert household.tasks["take_out_the_rubbish"].doing and household.tasks["load_and_run_the_dishwasher"].doing
+    assert household.tasks["vacuum_downstairs"].doing  # a verb and where
     assert not any(t.doing for t in kitchen.tasks.values())  # "bacon and egg sandwich" names a thing
+
+
+def test_a_changed_doing_task_is_started_in_words_that_say_what_to_do():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
+        proposed = s.send("Tidy the living room, but leave the books where they are.")
+        done = s.send("yes please")
+    assert proposed.proposal and proposed.text.startswith("This is a new set of steps: tidy the living room without")
+    assert done.done and done.text.endswith("Great, I will tidy the living room without books now.")
 
 
 def test_replies_ask_to_do_a_doing_task_and_offer_a_thing():

@@ -163,7 +163,7 @@ class Task:
 
 
 TITLE_VERB_NEXT = {"the", "a", "an", "my", "your", "our", "his", "her", "their", "some", "all", "out", "up", "away",
-                   "down", "off"}
+                   "down", "off", "downstairs", "upstairs", "outside", "inside", "everywhere"}
 
 
 @dataclass(frozen=True, eq=False)
