@@ -163,8 +163,7 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     """The two to four tasks a request naming no task describes by what they have ("the one with the lid",
     "something with ice in it"): the tasks using every item after "<one/thing> with"."""
     toks = tokenize(g.text)
-    if g.tasks or g.unknown or g.quantities and not any(t in REFERRING for t in toks) or \
-            any(c.get("op") != "add" for c in g.changes) or \
+    if g.tasks or g.unknown or any(c.get("op") != "add" for c in g.changes) or \
             not any(w == "with" and k and toks[k - 1] in REFERRING for k, w in enumerate(toks)):
         return ()
     items = [c["item"] for c in g.changes] or list(g.items)
@@ -271,8 +270,7 @@ def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ..
     """A request naming no task, but part of one (its verb, say) and an item that can take the place of one
     of that task's items (another surface for the one the task wipes): that task, with the item swapped in. The first such task in the order grounding found them; none when there is none."""
     named = [i for i in g.items if i in domain.items]
-    covering = [t for t in dict.fromkeys([*g.partial, *g.heads]) if named and
-                set(named) <= set(_task_args(domain.tasks[t], domain)) | set(_task_amounts(domain.tasks[t], domain))]
+    covering = tasks_using(named, domain, list(dict.fromkeys([*g.partial, *g.heads]))) if named else []
     if len(covering) == 1:  # the one task named in part that has what the message names: no swap needed
         return covering, g.changes
     fits = {}
@@ -280,9 +278,7 @@ def _by_analogy(g: Grounding, domain: Domain) -> tuple[list[str], tuple[dict, ..
         swaps = [(old, new) for new in named if (old := _placeholder(new, task_id, domain))]
         if swaps:
             fits[task_id] = swaps
-    if not fits:
-        return [], g.changes
-    if len(fits) != 1:  # several tasks it could be: no reading
+    if len(fits) != 1:  # no swap, or several tasks it could be: no reading
         return [], g.changes
     task_id, swaps = next(iter(fits.items()))
     return [task_id], (*g.changes, *({"op": "swap", "old": o, "new": n} for o, n in swaps))
@@ -470,6 +466,7 @@ MEASURING = {"long", "old", "much", "many", "far", "often", "late", "early"}  # 
 MODALS = {"can", "could", "would", "will", "may"}
 PRAISE = {"lovely", "great", "nice", "wonderful", "brilliant", "fantastic", "amazing", "beautiful", "excellent",
           "awesome", "superb", "marvellous", "gorgeous"}
+WISHES = {"like", "love", "want", "need", "fancy", "prefer", "wish", "let"}
 
 
 def _asks_after_a_fact(toks: list[str]) -> bool:
@@ -480,7 +477,7 @@ def _asks_after_a_fact(toks: list[str]) -> bool:
     first, second = (toks + ["", ""])[at:at + 2]
     if not (first in FACTS or first == "how" and second in MEASURING or first == "what" and second == "time"):
         return False
-    if first == "why" and "not" in toks[:toks.index("why") + 4]:
+    if first == "why" and "not" in toks[at:at + 4]:
         return False
     return not _requests(toks) and not {"should", "shall"} & set(toks)
 
@@ -493,9 +490,6 @@ def _praises(toks: list[str]) -> bool:
         return False
     first = next((t for t in toks if t not in FILLER - {"you"} and t not in CHATTER), "")
     return first not in WH | AUX_QUESTION and not _requests(toks) and not said & (REQUEST_VERBS | VAGUE | WISHES)
-
-
-WISHES = {"like", "love", "want", "need", "fancy", "prefer", "wish", "let"}
 
 
 def _requests(toks: list[str]) -> bool:

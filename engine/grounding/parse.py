@@ -13,8 +13,8 @@ from ..domain.edit import ALL
 from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
                      unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE, SUBJECTS, SWAP_LINKS,
-                    WH, distance, stem, tokenize)
+from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE,
+                    REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -404,8 +404,8 @@ def _request_frames(parse: _Parse) -> None:
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
 
 
-FETCHING = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "order", "need", "grab", "fancy",
-            "take", "do"}  # request verbs that may ask for a known thing ("the bins are full, can you do them?")
+# request verbs that may ask for a known thing ("the bins are full, can you do them?"); "fix" asks to mend one
+FETCHING = REQUEST_VERBS - {"fix"}
 
 
 def _antecedent(parse: _Parse, before: int, beyond: bool = False) -> dict | None:

@@ -210,9 +210,7 @@ class Execute(EngineBehaviour):
         if not self.runtime.execute(self, plan, task, self.params.get("category")):
             return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
         what = task.title if task else ((plan.title if plan else None) or "the new plan")
-        if task.doing if task is not None else \
-                any(t.doing and what.startswith(t.title + " ") for t in domain.tasks.values()):
-            self.runtime.say(f"Great, I will {what} now.")  # "sweep upstairs", "tidy the room without X"
-        else:
-            self.runtime.say(f"Great, I will start on {what} now.")
+        doing = task.doing if task is not None else \
+            any(t.doing and what.startswith(t.title + " ") for t in domain.tasks.values())  # "tidy ... without X"
+        self.runtime.say(f"Great, I will {what} now." if doing else f"Great, I will start on {what} now.")
         return Status.SUCCESS
