@@ -158,7 +158,8 @@ ABSTAIN = [
     ("asdf qwer", None), ("uh the um", None), ("blorp zing", None), ("the the the", None),
     ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
     ("a vegan bacon and egg sandwich", None),
-    ("plain pancakes", None), ("pancakes, just syrup", None), ("the full english but only the eggs", None), ("make me toast", None), ("some bacon", None),
+    ("plain pancakes", None), ("pancakes, just syrup", None), ("the full english but only the eggs", None), ("make me toast", None),
+    ("some bacon", ("ambiguous", [BAE, FEB])),  # what has it (one item, two tasks)
     ("vegetable stir fry with rice, no mushrooms", None),  # nothing to leave out: the LLM judges it
     ("the second one", None),  # nothing was offered
     ("the pancakes were great yesterday", None),

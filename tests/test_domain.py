@@ -11,7 +11,7 @@ from jsonschema import Draft202012Validator
 
 from engine.domain import (Action, Domain, Param, available_domains, check_domain_file, load_domain, parse_call,
                            resolve_domain)
-from engine.domain.plan import Plan, check_plan
+from engine.domain.plan import Plan, check_plan, parse_plan
 from engine.domain.simulation import Run, run
 from engine.errors import ConfigErrors
 
@@ -584,7 +584,18 @@ def test_replies_ask_to_do_a_doing_task_and_offer_a_thing():
     from engine.semantic.fit import NoLLM, heads_alone
 
     with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
-        asked = s.send("Water the houseplants, there are five of them.")
+        asked = s.send("uh the dish the um table thingy")
+        done = s.send("the second one")
+    assert asked.text == "Just to be sure: shall I clear the dining table, or load and run the dishwasher?"
+    assert done.done and done.text.endswith("Great, I will load and run the dishwasher now.")
+
+
+def test_an_action_asked_for_by_a_compound_and_a_bare_number_is_composed():
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
+        asked = s.send("Water the houseplants, there are five of them.")  # houseplants: the plants of water_plants
         done = s.send("yes")
-    assert asked.text == "Just to be sure: shall I bring a glass of water?"
-    assert done.done and done.text.endswith("Great, I will bring a glass of water now.")
+    assert asked.proposal and "water_plants(5)" in parse_plan(asked.proposal).steps
+    assert done.done and done.plan == asked.proposal

@@ -739,3 +739,36 @@ def test_a_task_named_only_in_part_beside_another_is_asked_about_before_it_runs(
 
     assert loose("A tea, please.")["unnamed"] == ["chai_latte"]  # "tea" also names the chai latte in part
     assert loose("A cup of English breakfast tea, please.")["unnamed"] == []  # named in full
+
+
+def test_a_new_count_instead_of_the_old_is_a_count_not_a_swap():
+    g = ground("Can I have the avocado toast with sausage, but with two sausages instead of one?", KITCHEN)
+    d = decide(g, KITCHEN)
+    assert not g.doubts and d.category == "modification" and d.edit.set == {"sausages": 2} and not d.edit.swap
+    assert len(g.quantities) == 1  # counted once, though two edit words read it
+    swap = decide(ground("Pancakes with bacon instead of berries", KITCHEN), KITCHEN)
+    assert swap.edit.swap == (("berries", "bacon"),)  # an item after "instead of" is still a swap
+
+
+def test_a_request_that_names_only_items_is_read_by_the_tasks_that_have_them():
+    listed = decide(ground("Can I have a plate with bacon, a fried egg, toast, beans, tomatoes, sausages and "
+                           "mushrooms?", KITCHEN), KITCHEN)
+    assert listed.category == "clear" and listed.task == "full_english_breakfast"  # only it has them all
+    beans = decide(ground("I feel like beans today.", KITCHEN), KITCHEN)
+    assert beans.category == "ambiguous" and {"bean_and_cheese_quesadilla",
+                                              "tortilla_with_tomatoes_beans_and_egg_huevos_rancheros"} <= set(beans.candidates)
+    assert decide(ground("I feel like bacon today.", KITCHEN), KITCHEN).category == "ambiguous"
+    # one or two items of a single task are no reading of it, nor is a task named in part, nor a verb's object
+    assert decide(ground("Can I get plain rice", KITCHEN), KITCHEN) is None
+    assert decide(ground("grilled tomato and mushroom to set up", KITCHEN), KITCHEN, lenient=True).category == "clear"
+    assert decide(ground("Can you grill the mushrooms?", KITCHEN), KITCHEN) is None or \
+        decide(ground("Can you grill the mushrooms?", KITCHEN), KITCHEN).category != "ambiguous"
+
+
+def test_a_compound_heard_apart_is_joined_and_an_unknown_one_is_read_as_its_head():
+    household = load_domain("household")
+    g = ground("empty the dish washer and put the clean stuff a way", household)
+    assert "dishwasher" in g.words and "away" in g.words and not g.unknown
+    assert "plants" in ground("Water the houseplants", household).words  # the plants of water_plants
+    barista = load_domain("barista")
+    assert "pineapple" in ground("A pineapple juice", barista).words  # a head that is an item's is never taken

@@ -243,12 +243,15 @@ subtrees:
                       - type: sequence
                         name: make sure first
                         children:
-                          - {type: grounding_accounts, name: only unclear words, ignore: [stray, unnamed]}
+                          - {type: grounding_accounts, name: only unclear words, ignore: [stray, unnamed],
+                             others: other_readings}
                           - type: say
                             name: ask to make sure
                             category: ambiguous
-                            text: "Just to be sure: {% if task.doing %}shall I {{ task.title }}{% else %}would you like the {{ task.title
-                              }}{% endif %}?"
+                            text: >-
+                              Just to be sure: {% for t in [task] + other_readings %}{% if not loop.first %}, or
+                              {% endif %}{% if t.doing %}{% if loop.first %}shall I {% endif %}{{ t.title }}{% else %}{%
+                              if loop.first %}would you like {% endif %}the {{ t.title }}{% endif %}{% endfor %}?
                           - {type: await_user, name: wait for yes}
               - {type: subtree, name: known but modified, ref: modification}
       - {type: subtree, name: ask which task, ref: bt_action.yaml#offer_candidates}

@@ -18,7 +18,7 @@ from ..domain.model import Action, allowed_items
 from ..domain.params import low
 from ..domain.simulation import makers
 from .parse import Grounding
-from .words import FILLER, GLUE, stem, tokenize
+from .words import FILLER, GLUE, NUMBERS, stem, tokenize
 
 PlanStep = tuple[str, tuple[Arg, ...]]
 
@@ -35,9 +35,12 @@ def action_verbs(domain: Domain) -> dict[str, set[str]]:
 
 def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     """The steps the message asks for by action, in the order said (none when it asks for none)."""
-    toks = tokenize(grounding.text)
+    toks = list(grounding.words)
     stems = [stem(t) for t in toks]
     counts = {q["ref"]: q["value"] for q in grounding.quantities if q["of"] == "item"}
+    bare = [NUMBERS.get(t, int(t) if t.isdigit() else None) for t in toks if t in NUMBERS or t.isdigit()]
+    if len(bare) == 1 and not grounding.quantities and bare[0]:  # "water the plants, there are five of them"
+        counts[""] = bare[0]
     said = set(stems)
     out: list[PlanStep] = []
     skipped = {at for at, _ in _negated(toks)}
@@ -69,7 +72,7 @@ DROPPING = {"without", "not", "no", "skip", "never"}  # "without sanding it down
 def dropped_actions(grounding: Grounding, steps: list[PlanStep], domain: Domain) -> set[str]:
     """The actions of ``steps`` the message says to leave out ("the table, without wiping it down")."""
     used, verbs = {name for name, _ in steps}, action_verbs(domain)
-    return {action for at, word in _negated(tokenize(grounding.text)) for action in used
+    return {action for at, word in _negated(list(grounding.words)) for action in used
             if verb_forms(stem(word)) & verbs[action]}
 
 
@@ -97,7 +100,7 @@ LOCATING = {"from", "in", "at", "inside", "near", "by"}  # "the blanket from the
 
 def context_items(grounding: Grounding, domain: Domain) -> set[str]:
     """Items the message names only to say where ("the shoes in the hall"): after a locating word."""
-    toks = tokenize(grounding.text)
+    toks = list(grounding.words)
     out = set()
     for start, item in grounding.places:
         k = start - 1
@@ -141,7 +144,9 @@ def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Doma
             args.append(values[param.name])
         elif param.type == "number":
             item = next((source[k] for k in source if source[k] in counts), None)
-            args.append(counts[item] if item else _usual(action, param.name, values, domain) or low(param))
+            if item is None and not source and "" in counts and len([p for p in action.params if p.type == "number"]) == 1:
+                item = ""  # the one number said counts what an action on no item does
+            args.append(counts[item] if item is not None else _usual(action, param.name, values, domain) or low(param))
         else:
             args.append(param.values[0])
     return action.name, tuple(args)

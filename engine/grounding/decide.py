@@ -13,7 +13,7 @@ from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PLAIN_DOUBT, Grounding
-from .words import (AUX_QUESTION, CHATTER, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL, SOCIAL_COMPANY, VAGUE,
+from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL, SOCIAL_COMPANY, VAGUE,
                     WH, stem, tokenize)
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
@@ -49,6 +49,8 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     if len(named) > 1 and g.joined in ("or", "either") and not (g.changes or g.quantities or g.unknown):
         return Decision("ambiguous", candidates=tuple(named))  # "X or Y? I can't decide": whatever else it says
     described = _described_by_items(g, domain)
+    if len(described) == 1:
+        return Decision("clear", described[0])  # "a plate with X, Y and Z": what one task has
     if described:
         return Decision("ambiguous", candidates=described)
     if g.doubts and not lenient and not _plain_as_it_is(g, domain):
@@ -160,15 +162,28 @@ REFERRING = {"one", "ones", "thing", "things", "thingy", "stuff", "something", "
 
 
 def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
-    """The two to four tasks a request naming no task describes by what they have ("the one with the lid",
-    "something with ice in it"): the tasks using every item after "<one/thing> with"."""
-    toks = tokenize(g.text)
-    if g.tasks or g.unknown or any(c.get("op") != "add" for c in g.changes) or \
-            not any(w == "with" and k and toks[k - 1] in REFERRING for k, w in enumerate(toks)):
+    """The tasks a request naming no task describes by what they have: the tasks using every item after
+    "<one/thing> with" ("the one with the lid", "something with ice in it"), or every item a request that
+    asks for nothing but items names ("I feel like X today", "a plate with X, Y and Z"). Two to four tasks
+    are ambiguous; one task is the reading only where three or more of its items are listed."""
+    toks = list(g.words)
+    if g.tasks or g.unknown or g.quantities or any(c.get("op") != "add" or c.get("explicit") for c in g.changes):
         return ()
-    items = [c["item"] for c in g.changes] or list(g.items)
+    described = any(w == "with" and k and toks[k - 1] in REFERRING for k, w in enumerate(toks))
+    lex = lexicon(domain)
+    verbs = lex.verbs - REQUEST_VERBS - lex.item_words  # a verb that names a thing too is no verb here
+    only_items = not g.offered and not g.doubts and \
+        not any(stem(t) in verbs and not (k and toks[k - 1] in DETERMINERS) for k, t in enumerate(toks))  # "a plate"
+    if not (described or only_items):
+        return ()
+    items = list(dict.fromkeys([c["item"] for c in g.changes] + list(g.items))) if only_items else \
+        [c["item"] for c in g.changes] or list(g.items)
     found = tasks_using(items, domain) if items else []
-    return tuple(found) if 2 <= len(found) <= 4 else ()
+    said = {stem(t) for t in toks} - GLUE
+    titled = [t for t in found if t in g.partial and len(said & {stem(w) for w in tokenize(domain.tasks[t].title)}) > 1]
+    if not described and (g.heads or len(titled) == 1):
+        return ()  # "a <head word of tasks>", "<X and Y of one title> to set up": a task named in part
+    return tuple(found) if 2 <= len(found) <= 4 or (len(found) == 1 and len(items) >= 3 and only_items) else ()
 
 
 def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
@@ -182,7 +197,7 @@ def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
 def _just_so_many(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     """ "Fold the laundry, just four things", "only the one bag": a number after "just"/"only" that names no
     item sets how much of the task's main thing it does (what its first counted step acts on or makes)."""
-    toks = tokenize(g.text)
+    toks = list(g.words)
     for i, word in enumerate(toks[:-1]):
         if word not in ("just", "only"):
             continue
@@ -200,12 +215,12 @@ def _plain(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     """ "Plain X": the task without what it only puts on or beside its result: the items its placing steps
     (those told which item to place) place as they are, made by no step of the task, and not named in the
     message ("plain X with Y" keeps Y)."""
-    if "plain" not in tokenize(g.text) or g.items or g.changes:
+    if "plain" not in g.words or g.items or g.changes:
         return []
     task = domain.tasks[task_id]
     made = {i for step in task.steps for i, v in domain.actions[step.action].bind(step.args)[1].items() if v > 0}
     placed = [item for step in task.steps if (item := _put_on(domain.actions[step.action], step.args))]
-    said = {stem(t) for t in tokenize(g.text)}
+    said = {stem(t) for t in g.words}
     kept = {item for item in placed if {stem(w) for w in item.split("_")} <= said}  # "plain X with Y"
     return [{"op": "remove", "item": item} for item in dict.fromkeys(placed) if item not in made | kept]
 
@@ -250,18 +265,18 @@ def _main_item(task: Task, domain: Domain) -> str | None:
 def _on_the_side(g: Grounding) -> bool:
     """ "X with a side of Y", "X and Y on the side": the second task said to come beside the first."""
     spans = sorted({(m.start, m.end) for m in g.tasks})
-    return "side" in tokenize(g.text)[spans[0][1]:] and g.joined not in ("or", "either")
+    return "side" in g.words[spans[0][1]:] and g.joined not in ("or", "either")
 
 
 def _unplaced(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     """Additions for the items the message names that neither the task nor any change has ("the usual,
     and throw a biscuit on top"): the best reading of an item said beside a task is that it goes in as well."""
-    if "or" in tokenize(g.text):
+    if "or" in g.words:
         return []  # "the X or the um Y": a choice, not an addition
     present = set(_task_amounts(domain.tasks[task_id], domain)) | set(_task_args(domain.tasks[task_id], domain))
     changed = {c.get(key) for c in g.changes for key in ("item", "old", "new")}
     counts = {q["ref"]: q["value"] for q in g.quantities if q["of"] == "item"}
-    explicit = {} if "with" in tokenize(g.text) else {"explicit": True}  # "with X" may mean instead of its own
+    explicit = {} if "with" in g.words else {"explicit": True}  # "with X" may mean instead of its own
     return [{"op": "add", "item": item, "count": counts.get(item), **explicit} for item in g.items
             if item in domain.items and item not in present and item not in changed]
 
@@ -387,7 +402,7 @@ OTHERS = {"neither", "none", "nothing", "else", "other", "others", "different", 
 def _asks_for_a_pick(grounding: Grounding) -> bool:
     """Whether an answer to the robot's offers leaves the pick among them to the robot ("which one would you
     have?", "you decide", "what do you think?"), not asking for other tasks ("neither, what else is there?")."""
-    said = set(tokenize(grounding.text))
+    said = set(grounding.words)
     return not said & OTHERS and bool(said & PICK_WORDS or {"you", "think"} <= said)
 
 
@@ -398,7 +413,7 @@ def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
     g = grounding
     if g.tasks or g.items or g.changes or g.heads or g.partial or g.quantities:
         return ()  # an unknown thing made of social words only ("have a good day") is still small talk
-    said = [t for t in tokenize(g.text) if t not in PUNCT]
+    said = [t for t in g.words if t not in PUNCT]
     names = lexicon(domain).names
     allowed = FILLER | SOCIAL_COMPANY | set().union(*SOCIAL.values())
     if not said or any(t not in allowed and stem(t) not in names for t in said):
@@ -423,7 +438,7 @@ def asks_for_options(grounding: Grounding) -> str | None:
     g = grounding
     if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
         return None
-    toks = [t for t in tokenize(g.text) if t not in PUNCT]
+    toks = [t for t in g.words if t not in PUNCT]
     if _asks_after_a_fact(toks):  # "what time do you close?" asks for no choice
         return None
     after = toks[toks.index("what"):] if "what" in toks else []
@@ -445,7 +460,7 @@ def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
     g = grounding
     if g.tasks or g.changes or g.quantities or asks_for_options(g):
         return False
-    toks = [t for t in tokenize(g.text) if t not in PUNCT]
+    toks = [t for t in g.words if t not in PUNCT]
     if _asks_after_a_fact(toks) or _praises(toks):
         return True
     if g.heads or g.partial or g.items or g.unknown:

@@ -68,6 +68,7 @@ class Lexicon:
         for p in self.item_phrases:
             for w, after in zip(p.words, p.words[1:]):
                 self.item_openers.setdefault(w, set()).add(after)
+        self.action_nouns = {stem(w) for name in domain.actions for w in name.split("_")[1:]} - self.item_words
         self.verbs = {name.split("_")[0] for name in domain.actions}
         self.verbs |= {tid.split("_")[0] for tid in domain.tasks} - self.item_words
         texts = [domain.title, domain.persona.role, domain.persona.name, *domain.item_kinds.values(),

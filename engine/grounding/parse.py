@@ -38,6 +38,8 @@ class Grounding:
         doubts: why the parse is unsure (any makes ``decide`` abstain).
         stray: words nothing explains (make ``decide`` abstain, except to decline an unknown thing).
         places: ``(token index, item)`` of each item named, in order (where the composer binds an action).
+        words: the message's words as parsed (a name heard apart joined, a compound read as its head), which
+            the token indices of ``tasks`` and ``places`` count.
     """
 
     text: str
@@ -54,6 +56,7 @@ class Grounding:
     doubts: tuple[str, ...] = ()
     stray: tuple[str, ...] = ()
     places: tuple[tuple[int, str], ...] = ()
+    words: tuple[str, ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
         """Plain JSON values (lists, dicts, strings, numbers)."""
@@ -85,7 +88,8 @@ class _Parse:
                 self.doubts.append(thing["doubt"])
             elif thing:
                 out.append(thing)
-                if thing.get("count") is not None and ("item" in thing or "unknown" in thing):
+                if thing.get("count") is not None and ("item" in thing or "unknown" in thing) and \
+                        not any(q["ref"] == (thing.get("item") or thing["unknown"]) for q in self.quantities):
                     self.quantities.append({"value": thing["count"], "of": "item" if "item" in thing else "unknown",
                                             "ref": thing.get("item") or thing["unknown"],
                                             "text": thing.get("text") or thing["unknown"]})
@@ -151,9 +155,28 @@ def rejoined(toks: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
+def compounds(toks: list[str], lex: Lexicon) -> list[str]:
+    """``toks`` with a compound heard apart joined ("dish washer": a word of the domain that neither part is
+    alone), and a compound the domain does not know read as its head, the last part, where that is a word of
+    an action's name and no item's ("houseplants": the plants of ``water_plants``; never an item, so that
+    "pineapple" is no apple)."""
+    known = lex.task_words | lex.item_words | lex.vocabulary
+    out: list[str] = []
+    for t in toks:
+        joined = out[-1] + t if out and t.isalpha() and out[-1].isalpha() and t not in GLUE | FILLER else ""
+        if stem(joined) in known and not {stem(out[-1]), stem(t)} <= known and \
+                (out[-1] not in GLUE | FILLER or joined in PARTICLES):  # "a way": away
+            out[-1] = joined
+            continue
+        head = next((t[k:] for k in range(3, len(t) - 3) if stem(t[k:]) in lex.action_nouns), None) \
+            if t.isalpha() and stem(t) not in lex.task_words | lex.item_words else None
+        out.append(head or t)
+    return out
+
+
 def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str | None) -> Grounding:
     lex = lexicon(domain)
-    toks = rejoined(tokenize(text), lex)
+    toks = compounds(rejoined(tokenize(text), lex), lex)
     stems = [stem(t) for t in toks]
     mentions, taken, partial = find_tasks(stems, lex)
     parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
@@ -179,7 +202,8 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
         partial=tuple(sorted(partial)), items=tuple(dict.fromkeys(lab.value for lab in labels if lab.kind == "item")),
         quantities=tuple(parse.quantities), changes=tuple(parse.changes), option=option,
         offered=tuple(offered or ()), unknown=tuple(parse.unknown), doubts=tuple(dict.fromkeys(parse.doubts)),
-        stray=tuple(stray), places=tuple((lab.start, lab.value) for lab in labels if lab.kind == "item"))
+        stray=tuple(stray), places=tuple((lab.start, lab.value) for lab in labels if lab.kind == "item"),
+        words=tuple(toks))
 
 
 def _is_question(toks: list[str]) -> bool:
@@ -302,9 +326,14 @@ def _instead(parse: _Parse, i: int) -> None:
             not (labels[k].kind == "op" and labels[k].value not in MODIFIERS):
         k -= 1
     new = parse.things([[lab for lab in labels[k + 1:i] if lab.kind != "filler"]])
-    old = parse.things(read_slot(labels, i + 1)[0])
+    slot, _ = read_slot(labels, i + 1)
+    old = parse.things(slot)
     names = {t.get("item") for t in new}
     parse.changes[:] = [c for c in parse.changes if not (c["op"] == "add" and c["item"] in names)]
+    counted = [t for t in new if "item" in t and t.get("count") is not None]
+    if counted and all(lab.kind in ("qty", "filler") for chunk in slot for lab in chunk):
+        parse.changes += [{"op": "add", "item": t["item"], "count": t["count"]} for t in counted]
+        return  # "two shots instead of one": how many, not what
     _pair(parse, old, new)
 
 

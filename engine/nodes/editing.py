@@ -12,7 +12,7 @@ from ..domain.plan import edit_schema
 from ..domain.planner import PlanError, apply_edit, text
 from ..grounding import ground, tokenize
 from ..grounding.actions import asked_steps, context_items, dropped_actions
-from ..grounding.words import CHATTER
+from ..grounding.words import CHATTER, NUMBERS, stem
 from ..llm.base import LLMError
 from ..registry import Port
 from .base import PROMPT, EngineBehaviour, leaf
@@ -93,14 +93,16 @@ class ComposePlan(EngineBehaviour):
                               "there is no request to compose")
         grounding = ground(g["text"], domain)
         named = list(dict.fromkeys(m.task for m in grounding.tasks))
-        loose = [w for w in grounding.stray if w.lower() not in CHATTER]
-        if self.params.get("sure") and (named or grounding.doubts or loose or g.get("decision")):
-            return self._fail("grounding is not sure of the request")
         if len(named) > 1:
             return self._fail("the request names several tasks")
         task = domain.tasks[named[0]] if named else None
         base = [(s.action, tuple(s.args)) for s in task.steps] if task else []
         wanted = [s for s in asked_steps(grounding, domain) if s not in base]
+        said = {stem(w) for name, _ in wanted for w in name.split("_")} | \
+            {w for w, n in NUMBERS.items() if any(n in args for _, args in wanted)}  # "water plants (5)"
+        loose = [w for w in grounding.stray if w.lower() not in CHATTER and stem(w) not in said and w not in said]
+        if self.params.get("sure") and (named or grounding.doubts or loose or g.get("decision")):
+            return self._fail("grounding is not sure of the request")
         drop = sorted(dropped_actions(grounding, base, domain))
         try:
             plan = compose(wanted, domain, base, title=_title(task, wanted, drop), drop=drop)

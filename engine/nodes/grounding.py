@@ -68,7 +68,7 @@ def _names_its_task(grounding, decision: Decision, domain) -> bool:
     """Whether a best reading rests on the task the message names (not on an analogy) and the message has no
     vague word ("something with nuts"), so that it may be proposed before any check is asked."""
     vague = VAGUE | lexicon(domain).vague
-    toks = tokenize(grounding.text)
+    toks = list(grounding.words)
     return decision.task in {m.task for m in grounding.tasks} and \
         not any(is_vague(toks, k) or stem(t) in vague for k, t in enumerate(toks))
 
@@ -175,24 +175,28 @@ class CatalogueGuard(EngineBehaviour):
                          "description": "Kinds of loose ends that do not count (e.g. [stray, doubts]: only a "
                                         "change or a thing the task lacks makes the guard fail)."}},
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
-             Port("task", "in", "The task about to be acted on (its items are accounted for).", "task")))
+             Port("task", "in", "The task about to be acted on (its items are accounted for).", "task"),
+             Port("others", "out", "Where to write the other tasks the request names in part (to ask about "
+                                   "them too: \"the X, or the Y?\").", None)))
 class GroundingAccounts(EngineBehaviour):
     """``grounding_accounts``: succeed when grounding accounts for every word of the request."""
     def run(self) -> Status:
         """SUCCESS when nothing is left loose (or the model decides every node), else FAILURE."""
+        ends = self.loose_ends()
+        tasks = self.runtime.domain.tasks
+        others = [task_dict(tasks[t]) for t in ends["unnamed"] if t in tasks and t != _task_id(self.read("task"))][:3]
+        self.write("others", others)
         if self.runtime.scorers.mode == "llm":  # the model decides every node (the paper's way, the oracle)
             self.runtime.note(self, unplaced={}, trusted="the model decides (scorers: llm)")
             return Status.SUCCESS
-        loose = {kind: found for kind, found in self.loose_ends().items()
-                 if found and kind not in self.params.get("ignore", ())}
-        self.runtime.note(self, unplaced=loose)
+        loose = {kind: found for kind, found in ends.items() if found and kind not in self.params.get("ignore", ())}
+        self.runtime.note(self, unplaced=loose, **({"others": [o["title"] for o in others]} if others else {}))
         return Status.FAILURE if loose else Status.SUCCESS
 
     def loose_ends(self) -> dict[str, list[str]]:
         """What grounding could not tie to the task, by kind (see ``LOOSE``)."""
         g = self.read("grounding") or {}
-        task = self.read("task")
-        task_id = task["id"] if isinstance(task, dict) else task
+        task_id = _task_id(self.read("task"))
         steps = self.runtime.domain.tasks[task_id].steps if task_id in self.runtime.domain.tasks else ()
         used = {str(a) for step in steps for a in step.args}
         names = _name_words(self.runtime.domain.tasks[task_id]) if task_id in self.runtime.domain.tasks else set()
@@ -211,6 +215,11 @@ class GroundingAccounts(EngineBehaviour):
                 "changes": [str(c.get("op")) for c in g.get("changes", [])],
                 "quantities": [q.get("text") or str(q.get("value")) for q in g.get("quantities", [])
                                if not (q.get("of") == "task" and q.get("value") == 1)]}
+
+
+def _task_id(task: dict | str | None) -> str | None:
+    """The id of a task port's value (a task's dict or its id)."""
+    return task["id"] if isinstance(task, dict) else task
 
 
 def _only_some(text: str, steps, domain) -> list[str]:
