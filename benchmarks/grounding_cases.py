@@ -159,7 +159,7 @@ ABSTAIN = [
     ("I don't want the pancakes", None), ("no pancakes", None), ("not the bruschetta", None),
     ("a vegan bacon and egg sandwich", None),
     ("plain pancakes", None), ("pancakes, just syrup", None), ("the full english but only the eggs", None), ("make me toast", None),
-    ("some bacon", ("ambiguous", [BAE, FEB])),  # what has it (one item, two tasks)
+    ("some bacon", None), ("bacon", ("ambiguous", [BAE, FEB])),  # the thing itself; what has it
     ("vegetable stir fry with rice, no mushrooms", None),  # nothing to leave out: the LLM judges it
     ("the second one", None),  # nothing was offered
     ("the pancakes were great yesterday", None),

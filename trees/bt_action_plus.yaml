@@ -328,8 +328,9 @@ subtrees:
             name: say what could not be done
             category: infeasible
             text: >-
-              {% if edit_errors %}I'm sorry, but I can't do that: {{ edit_errors[0] | replace("_", " ") }}.{% else
-              %}I'm sorry, but I can't do that. I could not put together steps that work{% if plan_errors %}: {{
+              {% if edit_errors %}I'm sorry, but I can't do that: {{ edit_errors[0] | replace("_", " ") }}.{% elif
+              grounding.lacking %}I'm sorry, but I can't do that: I don't have {{ grounding.lacking | join(" or ")
+              }}.{% else %}I'm sorry, but I can't do that. I could not put together steps that work{% if plan_errors %}: {{
               plan_errors[0] }}{% endif %}.{% endif %} Would you like something else?
           - {type: await_user, name: wait after giving up}
 

@@ -50,7 +50,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         return Decision("ambiguous", candidates=tuple(named))  # "X or Y? I can't decide": whatever else it says
     described = _described_by_items(g, domain)
     if len(described) == 1:
-        return Decision("clear", described[0])  # "a plate with X, Y and Z": what one task has
+        return Decision("clear", described[0])  # "one with X, Y and Z": what one task has
     if described:
         return Decision("ambiguous", candidates=described)
     if g.doubts and not lenient and not _plain_as_it_is(g, domain):
@@ -164,7 +164,7 @@ REFERRING = {"one", "ones", "thing", "things", "thingy", "stuff", "something", "
 def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     """The tasks a request naming no task describes by what they have: the tasks using every item after
     "<one/thing> with" ("the one with the lid", "something with ice in it"), or every item a request that
-    asks for nothing but items names ("I feel like X today", "a plate with X, Y and Z"). Two to four tasks
+    asks for nothing but items names ("I feel like X today", "a dish with X, Y and Z"). Two to four tasks
     are ambiguous; one task is the reading only where three or more of its items are listed."""
     toks = list(g.words)
     if g.tasks or g.unknown or g.quantities or any(c.get("op") != "add" or c.get("explicit") for c in g.changes):
@@ -172,8 +172,10 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     described = any(w == "with" and k and toks[k - 1] in REFERRING for k, w in enumerate(toks))
     lex = lexicon(domain)
     verbs = lex.verbs - REQUEST_VERBS - lex.item_words  # a verb that names a thing too is no verb here
+    first = g.places[0][0] if g.places else 0
     only_items = not g.offered and not g.doubts and \
-        not any(stem(t) in verbs and not (k and toks[k - 1] in DETERMINERS) for k, t in enumerate(toks))  # "a plate"
+        not any(stem(t) in verbs and not (k and toks[k - 1] in DETERMINERS) for k, t in enumerate(toks)) and \
+        not (first and toks[first - 1] in DETERMINERS | set(NUMBERS))  # "some X (on a plate)": X itself
     if not (described or only_items):
         return ()
     items = list(dict.fromkeys([c["item"] for c in g.changes] + list(g.items))) if only_items else \
@@ -184,6 +186,15 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     if not described and (g.heads or len(titled) == 1):
         return ()  # "a <head word of tasks>", "<X and Y of one title> to set up": a task named in part
     return tuple(found) if 2 <= len(found) <= 4 or (len(found) == 1 and len(items) >= 3 and only_items) else ()
+
+
+def lacking(g: Grounding, domain: Domain) -> list[str]:
+    """What a request asks for that the domain lacks, in the user's words: each unknown thing it names, and a
+    word the domain does not know right before a task's name ("a <word> <task>": another kind of it)."""
+    lex = lexicon(domain)
+    found = [str(u["text"]) for u in g.unknown]
+    found += [g.words[m.start - 1] for m in g.tasks if m.start and unknown_word(stem(g.words[m.start - 1]), lex)]
+    return list(dict.fromkeys(found))
 
 
 def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:

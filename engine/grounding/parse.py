@@ -13,7 +13,7 @@ from ..domain.edit import ALL
 from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
                      unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE,
+from .words import (PUNCT, ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE,
                     REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
@@ -204,6 +204,18 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
         offered=tuple(offered or ()), unknown=tuple(parse.unknown), doubts=tuple(dict.fromkeys(parse.doubts)),
         stray=tuple(stray), places=tuple((lab.start, lab.value) for lab in labels if lab.kind == "item"),
         words=tuple(toks))
+
+
+CALLING_OFF = {"never", "nevermind", "mind", "no", "nope", "cancel", "forget", "it", "that", "oh", "ok", "okay",
+               "well", "actually", "then"}
+
+
+def _calls_off_before(toks: list[str], at: int, mentions: list[TaskMention]) -> bool:
+    """Whether the negation at ``at`` is a sentence of its own that calls off what came before ("Never mind.",
+    "No, forget it.") and a task is named after it."""
+    start = next((k + 1 for k in range(at - 1, -1, -1) if toks[k] in PUNCT), 0)
+    end = next((k for k in range(at, len(toks)) if toks[k] in PUNCT), len(toks))
+    return set(toks[start:end]) <= CALLING_OFF and any(m.start > end for m in mentions)
 
 
 def _is_question(toks: list[str]) -> bool:
@@ -490,6 +502,8 @@ def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], l
         if lab.kind in ("wh",):
             if not _where_it_is(labels, i):
                 parse.doubts.append("a question")
+        elif lab.kind == "neg" and _calls_off_before(parse.toks, lab.start, mentions):
+            continue  # "Never mind. A <task> would be great.": what came before is called off
         elif lab.kind in ("neg", "vague", "talk"):
             parse.doubts.append(f"'{lab.word}'")
         elif lab.kind == "item" and any(m.start < lab.start < m.end for m in mentions):

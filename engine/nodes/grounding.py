@@ -7,7 +7,7 @@ from py_trees.common import Status
 from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.actions import action_verbs, verb_forms
-from ..grounding.decide import asks_about_something_else, asks_for_options, social
+from ..grounding.decide import asks_about_something_else, asks_for_options, lacking, social
 from ..grounding.lexicon import lexicon
 from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE, is_vague
 from ..registry import Port
@@ -56,7 +56,7 @@ class GroundRequest(EngineBehaviour):
                               "limits": limits.as_dict() if limits else None, "social": list(talk),
                               **{reading: Decision("ambiguous").as_dict() if asks == reading else None
                                  for reading in ("catalogue", "pick")},
-                              "in_part": _named_in_part(grounding)})
+                              "in_part": _named_in_part(grounding), "lacking": lacking(grounding, domain)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
@@ -196,7 +196,7 @@ class GroundingAccounts(EngineBehaviour):
     def loose_ends(self) -> dict[str, list[str]]:
         """What grounding could not tie to the task, by kind (see ``LOOSE``)."""
         g = self.read("grounding") or {}
-        task_id = _task_id(self.read("task"))
+        task_id = _task_id(self.read("task")) or ""
         steps = self.runtime.domain.tasks[task_id].steps if task_id in self.runtime.domain.tasks else ()
         used = {str(a) for step in steps for a in step.args}
         names = _name_words(self.runtime.domain.tasks[task_id]) if task_id in self.runtime.domain.tasks else set()

@@ -9,7 +9,7 @@ from py_trees.common import Status
 
 from ..domain.plan import check_plan, parse_plan
 from ..grounding.decide import tasks_using
-from ..grounding.words import overlap_words
+from ..grounding.words import overlap_words, stem
 from ..registry import Port
 from ..runtime.conformal import average, prediction_set
 from ..runtime.scoring import UNCALIBRATED_SINGLETON
@@ -141,7 +141,11 @@ class Shortlist(EngineBehaviour):
         ranked = [t for t in sorted(probs, key=probs.get, reverse=True) if t is not None]
         kept = [t for t in prediction_set(probs, qhat) if t is not None]
         least, most = self.params.get("least", 2), self.params.get("most", 4)
-        fitting = using_what_is_named(ranked, self.read("grounding") or {}, domain)
+        grounding = self.read("grounding") or {}
+        doing = doing_what_is_said(ranked, grounding, domain)
+        if doing and len(doing) < len(ranked):  # "bring me something": the tasks that bring come first
+            ranked, kept = doing + [t for t in ranked if t not in doing], doing + [t for t in kept if t not in doing]
+        fitting = using_what_is_named(ranked, grounding, domain)
         if fitting and len(fitting) < len(ranked):  # the tasks that use what it names come first
             ranked, kept = fitting + [t for t in ranked if t not in fitting], fitting
         chosen = [t for t in ranked if t in kept][:most]
@@ -150,6 +154,15 @@ class Shortlist(EngineBehaviour):
         self.runtime.note(self, scorer=scorer, qhat_source=source,
                           shortlist=[domain.tasks[t].title for t in chosen])
         return Status.SUCCESS
+
+
+def doing_what_is_said(tasks: list[str], grounding: dict, domain) -> list[str]:
+    """Of ``tasks``, in order, those whose title begins with a verb the request says ("bring me something":
+    the tasks that bring); empty when the request names a task."""
+    if grounding.get("tasks"):
+        return []
+    said = {stem(w) for w in grounding.get("words", [])}
+    return [t for t in tasks if domain.tasks[t].doing and stem(domain.tasks[t].title.split()[0]) in said]
 
 
 def using_what_is_named(tasks: list[str], grounding: dict, domain) -> list[str]:
