@@ -17,6 +17,7 @@ import numpy as np
 
 from ..domain import Domain, Task
 from ..grounding import decide, ground, lexicon, stem, tokenize
+from ..grounding.decide import lacking
 from ..grounding.lexicon import unknown_word
 from ..grounding.words import AUX_QUESTION, DETERMINERS, FILLER, GLUE, TALK, WH, is_vague
 from .encoder import Encoder
@@ -32,7 +33,7 @@ SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", 
            *(f"decides_{d}" for d in DECISIONS), "abstains", "question", "vague", "catalogue_share", "length",
            "intent_accept", "intent_reject", "intent_change", "accept_words", "reject_words", "change_words",
            "accept_share", "items_outside_task", "talk", "social", "about_you",
-           *(f"reads_as_{d}" for d in DECISIONS), "unknown_nouns")
+           *(f"reads_as_{d}" for d in DECISIONS), "unknown_nouns", "lacking")
 
 
 def task_text(task: Task) -> str:
@@ -107,7 +108,7 @@ def scalars(situation: Situation, domain: Domain, embedding: np.ndarray, previou
             count(sum(t in TALK for t in words)), count(sum(t in SOCIAL for t in words)),
             count(sum(t in ("you", "your", "yourself") for t in words)),
             *(float(reading is not None and reading.category == d) for d in DECISIONS),
-            count(len(unknown_nouns(toks, domain)))]
+            count(len(unknown_nouns(toks, domain))), count(len(lacking(g, domain)))]
 
 
 def unknown_nouns(toks: list[str], domain: Domain) -> list[str]:
