@@ -772,3 +772,43 @@ def test_a_compound_heard_apart_is_joined_and_an_unknown_one_is_read_as_its_head
     assert "plants" in ground("Water the houseplants", household).words  # the plants of water_plants
     barista = load_domain("barista")
     assert "pineapple" in ground("A pineapple juice", barista).words  # a head that is an item's is never taken
+
+
+def test_a_message_whose_only_word_of_the_domain_is_a_vague_one_asks_for_a_pick():
+    from engine.grounding.decide import asks_for_options
+
+    household = load_domain("household")
+    assert asks_for_options(ground("This place is a real mess.", household), household) == "pick"
+    assert asks_for_options(ground("This place is a real mess.", household)) is None  # vague words are the domain's
+    assert asks_for_options(ground("You did a great job yesterday.", household), household) is None  # praise
+
+
+def test_a_word_of_task_names_said_as_a_verb_asks_for_the_thing_after_it():
+    household = load_domain("household")
+    windows = decide(ground("Clean the windows.", household), household)
+    assert windows.category == "infeasible" and windows.reason == "I don't know how to clean the windows"
+    assert decide(ground("Clear the dining table", household), household).task == "clear_the_dining_table"
+
+
+def test_never_mind_on_its_own_calls_off_what_came_before():
+    fry_up = decide(ground("Never mind. A fry-up would be great.", KITCHEN), KITCHEN)
+    assert fry_up.category == "clear" and fry_up.task == FEB
+    assert decide(ground("Never mind the pancakes.", KITCHEN), KITCHEN) is None  # not on its own
+
+
+def test_what_the_domain_lacks_is_named_in_the_users_words():
+    from engine.grounding.decide import lacking
+
+    barista = load_domain("barista")
+    assert lacking(ground("Can I get a matcha latte?", barista), barista) == ["matcha"]
+    assert lacking(ground("Can I get a chai latte?", barista), barista) == []
+
+
+def test_the_shortlist_puts_the_tasks_that_do_what_is_said_first():
+    from engine.nodes.planning import doing_what_is_said
+
+    household = load_domain("household")
+    g = ground("Bring me something, would you?", household).as_dict()
+    assert doing_what_is_said(list(household.tasks), g, household) == ["bring_my_reading_glasses", "bring_a_glass_of_water"]
+    named = ground("Bring my reading glasses", household).as_dict()
+    assert doing_what_is_said(list(household.tasks), named, household) == []  # a task named: no reordering

@@ -175,7 +175,7 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     first = g.places[0][0] if g.places else 0
     only_items = not g.offered and not g.doubts and \
         not any(stem(t) in verbs and not (k and toks[k - 1] in DETERMINERS) for k, t in enumerate(toks)) and \
-        not (first and toks[first - 1] in DETERMINERS | set(NUMBERS))  # "some X (on a plate)": X itself
+        not (first and toks[first - 1] in DETERMINERS | set(NUMBERS))  # "some X": X itself
     if not (described or only_items):
         return ()
     items = list(dict.fromkeys([c["item"] for c in g.changes] + list(g.items))) if only_items else \
@@ -441,11 +441,12 @@ PICKING = {"something", "anything", "whatever", "surprise", "recommend", "sugges
 OFFERING = {"do", "make", "offer", "have", "serve", "got"}  # "what can you do?", "what have you got?"
 
 
-def asks_for_options(grounding: Grounding) -> str | None:
+def asks_for_options(grounding: Grounding, domain: Domain | None = None) -> str | None:
     """What a message that names no task asks for, when it asks what there is rather than for a thing:
     ``"catalogue"`` for the choices themselves ("what can you do?", "what are my options?"), ``"pick"`` for
-    one of them ("anything sweet?", "surprise me", "what would you recommend?"); else None. Nothing it names
-    is unknown or changed, so the answer is to offer known tasks."""
+    one of them ("anything sweet?", "surprise me", "what would you recommend?", or, given the ``domain``, a
+    message whose only word of it is one of its ``vague_words``: "this place is a real <vague word>");
+    else None. Nothing it names is unknown or changed, so the answer is to offer known tasks."""
     g = grounding
     if g.tasks or g.heads or g.partial or g.unknown or g.changes or g.option is not None:
         return None
@@ -455,7 +456,10 @@ def asks_for_options(grounding: Grounding) -> str | None:
     after = toks[toks.index("what"):] if "what" in toks else []
     if any(t in CHOICES for t in toks) or "you" in after and any(t in OFFERING for t in after):
         return "catalogue"
-    return "pick" if "you" in after or any(t in PICKING for t in toks) else None
+    if "you" in after or any(t in PICKING for t in toks):
+        return "pick"
+    vague = lexicon(domain).vague if domain is not None else set()
+    return "pick" if not g.items and any(stem(t) in vague for t in toks) and not _praises(toks) else None
 
 
 RECOMMENDING = {"good", "best", "popular", "most", "favourite", "favorite", "nice", "tasty", "special"}
@@ -469,7 +473,7 @@ def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
     task, item, change or thing asked for, nor a word of the domain's vocabulary or a word that asks what
     there is."""
     g = grounding
-    if g.tasks or g.changes or g.quantities or asks_for_options(g):
+    if g.tasks or g.changes or g.quantities or asks_for_options(g, domain):
         return False
     toks = [t for t in g.words if t not in PUNCT]
     if _asks_after_a_fact(toks) or _praises(toks):

@@ -390,7 +390,7 @@ def _request_frames(parse: _Parse) -> None:
     labels = parse.labels
     start = next((k for k, lab in enumerate(labels) if lab.kind != "filler"), None)
     for i, lab in enumerate(labels):
-        if lab.used or lab.kind not in ("verb", "unknown", "vocab") or lab.kind != "verb" and i != start:
+        if lab.used or lab.kind not in ("verb", "unknown", "vocab", "taskword") or lab.kind != "verb" and i != start:
             continue
         nxt = labels[i + 1].word if i + 1 < len(labels) else ""
         if lab.kind == "verb" and _perfect(lab.word, nxt):

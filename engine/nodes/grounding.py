@@ -39,7 +39,7 @@ class GroundRequest(EngineBehaviour):
         ids = [o["id"] if isinstance(o, dict) else str(o) for o in offered] if offered else None
         previous = _previous_robot(conversation)
         grounding = ground(conversation.user_input, domain, offered=ids, previous=previous)
-        talk, asks = social(grounding, domain), asks_for_options(grounding)
+        talk, asks = social(grounding, domain), asks_for_options(grounding, domain)
         decision = decide(grounding, domain)
         if talk and decision is not None and decision.category == "infeasible":
             decision = None  # "have a good day" asks for no day to be made
