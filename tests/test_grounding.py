@@ -812,3 +812,12 @@ def test_the_shortlist_puts_the_tasks_that_do_what_is_said_first():
     assert doing_what_is_said(list(household.tasks), g, household) == ["bring_my_reading_glasses", "bring_a_glass_of_water"]
     named = ground("Bring my reading glasses", household).as_dict()
     assert doing_what_is_said(list(household.tasks), named, household) == []  # a task named: no reordering
+
+
+def test_the_shortlist_puts_the_tasks_using_a_kind_said_first():
+    from engine.nodes.planning import of_a_kind_said
+
+    barista = load_domain("barista")
+    coffee = of_a_kind_said(list(barista.tasks), ground("Just a coffee.", barista).as_dict(), barista)
+    assert "espresso" in coffee and "flat_white" in coffee and "cup_of_english_breakfast_tea" not in coffee
+    assert of_a_kind_said(list(barista.tasks), ground("A flat white.", barista).as_dict(), barista) == []

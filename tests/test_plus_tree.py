@@ -132,3 +132,15 @@ def test_a_request_for_a_pick_is_an_offer_when_no_check_settles_it():
     reply = s.send("hmm, what would you suggest")
     assert reply.category == "ambiguous" and reply.llm_calls == 0, reply.text
     assert reply.text.startswith("I can do these: bacon and egg sandwich") and "I'm not sure" not in reply.text
+
+
+def test_a_task_named_in_full_that_no_check_takes_up_is_asked_about_not_lost():
+    script = {"*is_ambiguous": "no", "*is_known_task": "no", "*is_physical_request": "no"}
+    with Session(TREE, "barista", ScriptedLLM(script)) as s:
+        asked = s.send("A flat white to take away.")
+        done = s.send("yes please")
+    assert asked.category == "ambiguous" and asked.text == "Just to be sure: would you like the flat white?"
+    assert done.done and done.task == "flat_white"
+    with Session(TREE, "kitchen", ScriptedLLM(script)) as s:  # a question about a task asks for none of it
+        question = s.send("Can you tell me how to make pancakes?")
+    assert question.category == "fallback" and not question.done

@@ -195,6 +195,18 @@ subtrees:
                   I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
                   endfor %}. Which one would you like?
               - {type: await_user, name: wait after offering a pick}
+          - type: sequence
+            name: names a task after all
+            children:
+              - {type: catalogue_guard, name: a task is named, decides: clear, reading: named, task: task}
+              - {type: grounding_accounts, name: no question or doubt about it, always: true,
+                 ignore: [stray, unnamed, edit_words, only, items, changes, quantities]}
+              - type: say
+                name: ask about the task named
+                category: ambiguous
+                text: "Just to be sure: {% if task.doing %}shall I {{ task.title }}{% else %}would you like the {{
+                  task.title }}{% endif %}?"
+              - {type: await_user, name: wait for a yes}
           - {type: subtree, name: ask the user, ref: ask_the_user}
 
   ask_the_user:

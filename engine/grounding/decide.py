@@ -151,11 +151,16 @@ def tasks_using(items: Sequence[str], domain: Domain, tasks: Sequence[str] | Non
     ``items`` and none of ``without``."""
     found = []
     for task_id in domain.tasks if tasks is None else tasks:
-        task = domain.tasks[task_id]
-        used = set(_task_args(task, domain)) | set(_task_amounts(task, domain))
+        used = task_items(task_id, domain)
         if set(items) <= used and not used & set(without):
             found.append(task_id)
     return found
+
+
+def task_items(task_id: str, domain: Domain) -> set[str]:
+    """The items a task's steps take as arguments, use or make."""
+    task = domain.tasks[task_id]
+    return set(_task_args(task, domain)) | set(_task_amounts(task, domain))
 
 
 REFERRING = {"one", "ones", "thing", "things", "thingy", "stuff", "something", "anything"}

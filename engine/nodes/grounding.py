@@ -173,7 +173,10 @@ class CatalogueGuard(EngineBehaviour):
       "asks before it acts.",
       params={"ignore": {"type": "array", "items": {"enum": LOOSE}, "uniqueItems": True,
                          "description": "Kinds of loose ends that do not count (e.g. [stray, doubts]: only a "
-                                        "change or a thing the task lacks makes the guard fail)."}},
+                                        "change or a thing the task lacks makes the guard fail)."},
+              "always": {"type": "boolean", "default": False,
+                         "description": "Look at grounding also where the model decides every node (scorers: "
+                                        "llm), which the guard otherwise trusts."}},
       ports=(Port("grounding", "in", "The grounding written by ground_request.", "grounding"),
              Port("task", "in", "The task about to be acted on (its items are accounted for).", "task"),
              Port("others", "out", "Where to write the other tasks the request names in part (to ask about "
@@ -186,7 +189,7 @@ class GroundingAccounts(EngineBehaviour):
         tasks = self.runtime.domain.tasks
         others = [task_dict(tasks[t]) for t in ends["unnamed"] if t in tasks and t != _task_id(self.read("task"))][:3]
         self.write("others", others)
-        if self.runtime.scorers.mode == "llm":  # the model decides every node (the paper's way, the oracle)
+        if self.runtime.scorers.mode == "llm" and not self.params.get("always"):  # the model decides every node
             self.runtime.note(self, unplaced={}, trusted="the model decides (scorers: llm)")
             return Status.SUCCESS
         loose = {kind: found for kind, found in ends.items() if found and kind not in self.params.get("ignore", ())}

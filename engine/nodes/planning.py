@@ -8,7 +8,7 @@ import zlib
 from py_trees.common import Status
 
 from ..domain.plan import check_plan, parse_plan
-from ..grounding.decide import tasks_using
+from ..grounding.decide import task_items, tasks_using
 from ..grounding.words import overlap_words, stem
 from ..registry import Port
 from ..runtime.conformal import average, prediction_set
@@ -145,6 +145,9 @@ class Shortlist(EngineBehaviour):
         doing = doing_what_is_said(ranked, grounding, domain)
         if doing and len(doing) < len(ranked):  # "bring me something": the tasks that bring come first
             ranked, kept = doing + [t for t in ranked if t not in doing], doing + [t for t in kept if t not in doing]
+        kind = of_a_kind_said(ranked, grounding, domain)
+        if kind and len(kind) < len(ranked):  # "just a coffee": the tasks using an item of that kind first
+            ranked, kept = kind + [t for t in ranked if t not in kind], [t for t in kept if t in kind] or kind
         fitting = using_what_is_named(ranked, grounding, domain)
         if fitting and len(fitting) < len(ranked):  # the tasks that use what it names come first
             ranked, kept = fitting + [t for t in ranked if t not in fitting], fitting
@@ -163,6 +166,17 @@ def doing_what_is_said(tasks: list[str], grounding: dict, domain) -> list[str]:
         return []
     said = {stem(w) for w in grounding.get("words", [])}
     return [t for t in tasks if domain.tasks[t].doing and stem(domain.tasks[t].title.split()[0]) in said]
+
+
+def of_a_kind_said(tasks: list[str], grounding: dict, domain) -> list[str]:
+    """Of ``tasks``, in order, those using an item of a kind the request names ("just a coffee": the drinks
+    made with an item of kind coffee); empty when the request names a task or an item."""
+    if grounding.get("tasks") or grounding.get("items"):
+        return []
+    said = {stem(w) for w in grounding.get("words", [])}
+    kinds = {k for k in domain.item_kinds if stem(k) in said}
+    wanted = {name for name, item in domain.items.items() if item.kind in kinds}
+    return [t for t in tasks if task_items(t, domain) & wanted] if wanted else []
 
 
 def using_what_is_named(tasks: list[str], grounding: dict, domain) -> list[str]:
