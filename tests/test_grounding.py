@@ -758,6 +758,8 @@ def test_a_request_that_names_only_items_is_read_by_the_tasks_that_have_them():
     assert beans.category == "ambiguous" and {"bean_and_cheese_quesadilla",
                                               "tortilla_with_tomatoes_beans_and_egg_huevos_rancheros"} <= set(beans.candidates)
     assert decide(ground("I feel like bacon today.", KITCHEN), KITCHEN).category == "ambiguous"
+    both = decide(ground("Can I have bacon, eggs and toast?", KITCHEN), KITCHEN)  # two tasks have all three
+    assert both is None or both.category == "ambiguous"  # (and one title is named in part): never run at once
     # one or two items of a single task are no reading of it, nor is a task named in part, nor a verb's object
     assert decide(ground("Can I get plain rice", KITCHEN), KITCHEN) is None
     assert decide(ground("grilled tomato and mushroom to set up", KITCHEN), KITCHEN, lenient=True).category == "clear"

@@ -170,7 +170,8 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     """The tasks a request naming no task describes by what they have: the tasks using every item after
     "<one/thing> with" ("the one with the lid", "something with ice in it"), or every item a request that
     asks for nothing but items names ("I feel like X today", "a dish with X, Y and Z"). Two to four tasks
-    are ambiguous; one task is the reading only where three or more of its items are listed."""
+    are ambiguous; one task is the reading only where three or more of its items, and half of what it is
+    made from, are listed."""
     toks = list(g.words)
     if g.tasks or g.unknown or g.quantities or any(c.get("op") != "add" or c.get("explicit") for c in g.changes):
         return ()
@@ -190,7 +191,19 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
     titled = [t for t in found if t in g.partial and len(said & {stem(w) for w in tokenize(domain.tasks[t].title)}) > 1]
     if not described and (g.heads or len(titled) == 1):
         return ()  # "a <head word of tasks>", "<X and Y of one title> to set up": a task named in part
-    return tuple(found) if 2 <= len(found) <= 4 or (len(found) == 1 and len(items) >= 3 and only_items) else ()
+    listed = len(found) == 1 and only_items and len(items) >= max(3, ceil(len(_inputs(found[0], domain)) / 2))
+    return tuple(found) if 2 <= len(found) <= 4 or listed else ()
+
+
+def _inputs(task_id: str, domain: Domain) -> set[str]:
+    """The items a task uses that none of its steps makes (what it is made from)."""
+    used: set[str] = set()
+    made: set[str] = set()
+    for step in domain.tasks[task_id].steps:
+        consumed, produced = domain.actions[step.action].bind(step.args)
+        used |= {i for i, v in consumed.items() if v > 0}
+        made |= {i for i, v in produced.items() if v > 0}
+    return used - made
 
 
 def lacking(g: Grounding, domain: Domain) -> list[str]:
