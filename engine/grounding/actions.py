@@ -144,9 +144,10 @@ def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Doma
             args.append(values[param.name])
         elif param.type == "number":
             item = next((source[k] for k in source if source[k] in counts), None)
-            if item is None and not source and "" in counts and len([p for p in action.params if p.type == "number"]) == 1:
+            if item is None and not source and "" in counts and sum(p.type == "number" for p in action.params) == 1:
                 item = ""  # the one number said counts what an action on no item does
-            args.append(counts[item] if item is not None else _usual(action, param.name, values, domain) or low(param))
+            args.append(counts[item] if item is not None else
+                        _usual(action, param.name, values, domain) or low(param))
         else:
             args.append(param.values[0])
     return action.name, tuple(args)

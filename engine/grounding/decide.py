@@ -13,8 +13,8 @@ from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PLAIN_DOUBT, Grounding
-from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL, SOCIAL_COMPANY, VAGUE,
-                    WH, stem, tokenize)
+from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL,
+                    SOCIAL_COMPANY, VAGUE, WH, stem, tokenize)
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -188,7 +188,8 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
         [c["item"] for c in g.changes] or list(g.items)
     found = tasks_using(items, domain) if items else []
     said = {stem(t) for t in toks} - GLUE
-    titled = [t for t in found if t in g.partial and len(said & {stem(w) for w in tokenize(domain.tasks[t].title)}) > 1]
+    titled = [t for t in found if t in g.partial and
+              len(said & {stem(w) for w in tokenize(domain.tasks[t].title)}) > 1]
     if not described and (g.heads or len(titled) == 1):
         return ()  # "a <head word of tasks>", "<X and Y of one title> to set up": a task named in part
     listed = len(found) == 1 and only_items and len(items) >= max(3, ceil(len(_inputs(found[0], domain)) / 2))

@@ -13,8 +13,8 @@ from ..domain.edit import ALL
 from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
                      unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (PUNCT, ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER, GLUE,
-                    REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
+from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
+                    GLUE, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
