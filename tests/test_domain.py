@@ -598,4 +598,4 @@ def test_an_action_asked_for_by_a_compound_and_a_bare_number_is_composed():
         asked = s.send("Water the houseplants, there are five of them.")  # houseplants: the plants of water_plants
         done = s.send("yes")
     assert asked.proposal and "water_plants(5)" in parse_plan(asked.proposal).steps
-    assert done.done and done.plan == asked.proposal
+    assert done.done and done.plan == asked.proposal and done.text.endswith("Great, I will water plants now.")

@@ -238,6 +238,7 @@ class Execute(EngineBehaviour):
             return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
         what = task.title if task else ((plan.title if plan else None) or "the new plan")
         doing = task.doing if task is not None else \
-            any(t.doing and what.startswith(t.title + " ") for t in domain.tasks.values())  # "tidy ... without X"
+            any(t.doing and what.startswith(t.title + " ") for t in domain.tasks.values()) or \
+            any(f"{what} ".startswith(a.replace("_", " ") + " ") for a in domain.actions)  # "tidy ... without X"
         self.runtime.say(f"Great, I will {what} now." if doing else f"Great, I will start on {what} now.")
         return Status.SUCCESS
