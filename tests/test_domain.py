@@ -588,6 +588,9 @@ def test_replies_ask_to_do_a_doing_task_and_offer_a_thing():
         done = s.send("the second one")
     assert asked.text == "Just to be sure: shall I clear the dining table, or load and run the dishwasher?"
     assert done.done and done.text.endswith("Great, I will load and run the dishwasher now.")
+    with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
+        toys = s.send("The kids left their toys everywhere, can you put them away?")
+    assert toys.text == "Just to be sure: shall I put the toys away?"  # "put", "away": no other task meant
 
 
 def test_an_action_asked_for_by_a_compound_and_a_bare_number_is_composed():

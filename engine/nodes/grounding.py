@@ -9,7 +9,8 @@ from ..grounding import Decision, decide, ground, similarity, sound, stem, token
 from ..grounding.actions import action_verbs, verb_forms
 from ..grounding.decide import asks_about_something_else, asks_for_options, lacking, social
 from ..grounding.lexicon import lexicon
-from ..grounding.words import CHATTER, FILLER, OPS_WORDS, VAGUE, is_vague
+from ..grounding.parse import PARTICLES
+from ..grounding.words import CHATTER, FILLER, GLUE, OPS_WORDS, VAGUE, is_vague
 from ..registry import Port
 from ..runtime.context import Conversation
 from .base import EngineBehaviour, leaf
@@ -187,7 +188,8 @@ class GroundingAccounts(EngineBehaviour):
         """SUCCESS when nothing is left loose (or the model decides every node), else FAILURE."""
         ends = self.loose_ends()
         tasks = self.runtime.domain.tasks
-        others = [task_dict(tasks[t]) for t in ends["unnamed"] if t in tasks and t != _task_id(self.read("task"))][:3]
+        others = [task_dict(tasks[t]) for t in ends["unnamed"] if t in tasks and t != _task_id(self.read("task"))
+                  and self._shares_a_name_word(tasks[t])][:3]
         self.write("others", others)
         if self.runtime.scorers.mode == "llm" and not self.params.get("always"):  # the model decides every node
             self.runtime.note(self, unplaced={}, trusted="the model decides (scorers: llm)")
@@ -195,6 +197,13 @@ class GroundingAccounts(EngineBehaviour):
         loose = {kind: found for kind, found in ends.items() if found and kind not in self.params.get("ignore", ())}
         self.runtime.note(self, unplaced=loose, **({"others": [o["title"] for o in others]} if others else {}))
         return Status.FAILURE if loose else Status.SUCCESS
+
+    def _shares_a_name_word(self, task) -> bool:
+        """Whether the request says a word of the task's names that is more than a verb or a particle ("tea"
+        of a chai tea latte, not "put" or "away")."""
+        said = {stem(w) for w in (self.read("grounding") or {}).get("words", [])}
+        plain = GLUE | FILLER | PARTICLES | lexicon(self.runtime.domain).verbs
+        return bool((_name_words(task) & said) - plain)
 
     def loose_ends(self) -> dict[str, list[str]]:
         """What grounding could not tie to the task, by kind (see ``LOOSE``)."""
