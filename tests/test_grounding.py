@@ -823,3 +823,12 @@ def test_the_shortlist_puts_the_tasks_using_a_kind_said_first():
     coffee = of_a_kind_said(list(barista.tasks), ground("Just a coffee.", barista).as_dict(), barista)
     assert "espresso" in coffee and "flat_white" in coffee and "cup_of_english_breakfast_tea" not in coffee
     assert of_a_kind_said(list(barista.tasks), ground("A flat white.", barista).as_dict(), barista) == []
+
+
+def test_a_thing_asked_for_is_read_before_where_it_is():
+    windows = decide(ground("Clean the windows in the living room.", KITCHEN), KITCHEN)
+    assert windows.category == "infeasible" and windows.reason == "I don't know how to clean the windows"
+    household = load_domain("household")
+    assert decide(ground("Help me get the house in order.", household), household) is None  # "in order": no place
+    blanket = ground("Bring me the blanket from the lounge", household)
+    assert not blanket.unknown  # a known thing, from a known place

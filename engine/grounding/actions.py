@@ -18,7 +18,7 @@ from ..domain.model import Action, allowed_items
 from ..domain.params import low
 from ..domain.simulation import makers
 from .parse import Grounding
-from .words import FILLER, GLUE, NUMBERS, stem, tokenize
+from .words import FILLER, GLUE, LOCATING, NUMBERS, stem, tokenize
 
 PlanStep = tuple[str, tuple[Arg, ...]]
 
@@ -93,9 +93,6 @@ def verb_forms(word: str) -> set[str]:
             root = word[:-len(ending)]
             forms |= {root, root + "e"} | ({root[:-1]} if len(root) > 2 and root[-1] == root[-2] else set())
     return forms
-
-
-LOCATING = {"from", "in", "at", "inside", "near", "by"}  # "the blanket from the lounge": where, not what
 
 
 def context_items(grounding: Grounding, domain: Domain) -> set[str]:

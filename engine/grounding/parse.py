@@ -14,7 +14,7 @@ from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, prev
                      unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
 from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
-                    GLUE, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
+                    GLUE, LOCATING, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -432,6 +432,9 @@ def _request_frames(parse: _Parse) -> None:
         lab.used = True
         asked = []
         for chunk in chunks:
+            at = next((k for k, x in enumerate(chunk) if k and x.word in LOCATING and k + 1 < len(chunk)
+                       and chunk[k + 1].word in DETERMINERS), len(chunk))
+            chunk = chunk[:at]  # "the windows in the living room": the windows, and where they are
             thing = asked_thing(chunk, parse.toks, parse.lex)
             if not (thing and "unknown" in thing):
                 break

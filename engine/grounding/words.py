@@ -100,6 +100,7 @@ SOCIAL = {"thanks": {"thanks", "thank", "cheers", "ta", "thx", "appreciate", "ap
 SOCIAL_COMPANY = {"see", "soon", "all", "everything", "nice", "day", "night", "dear", "mate", "friend", "buddy",
                   "lot", "ever", "again", "yet"}  # words that go with them ("that's all, see you soon")
 PUNCT = {",", ".", "?", "!", ";", ":"}
+LOCATING = {"from", "in", "at", "inside", "near", "by"}  # "the blanket from the lounge": where, not what
 HARD_STOPS = {".", "?", "!", ";"}
 _CONTRACTIONS = ((r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"n't\b", " not"), (r"'d\b", " would"),
                  (r"'ll\b", " will"), (r"'m\b", " am"), (r"'re\b", " are"), (r"'ve\b", " have"),
