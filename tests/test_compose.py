@@ -162,3 +162,14 @@ def test_just_so_many_of_a_task_is_its_main_thing_set(text, edit):
 
     decision = decide(ground(text, HOUSEHOLD), HOUSEHOLD, lenient=True)
     assert decision.category == "modification" and decision.edit.as_dict() == {"base_task": decision.task, **edit}
+
+
+def test_only_before_a_verb_and_no_need_to_leave_an_action_out_of_a_composed_plan():
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    with Session("bt_action_plus", "household", NoLLM(), calibration=heads_alone("household")) as s:
+        reply = s.send("Only vacuum the living room this time, no need to mop.")  # "vacuum": the verb, not the tool
+    steps = parse_plan(reply.proposal).steps
+    assert "vacuum_floor(living_room_floor)" in steps and not any(st.startswith("mop_floor") for st in steps)
+    g = ground("Only vacuum the living room this time, no need to mop.", HOUSEHOLD)
+    assert not g.doubts and "vacuum_cleaner" not in g.items  # "no need to mop" leaves mopping out, no doubt

@@ -76,6 +76,13 @@ def dropped_actions(grounding: Grounding, steps: list[PlanStep], domain: Domain)
             if verb_forms(stem(word)) & verbs[action]}
 
 
+def left_out_items(grounding: Grounding) -> set[str]:
+    """Items named only after a dropping word ("no need to dust": the duster is not asked for)."""
+    negated = {at for at, _ in _negated(list(grounding.words))}
+    kept = {item for at, item in grounding.places if at not in negated}
+    return {item for at, item in grounding.places if at in negated} - kept
+
+
 def _negated(toks: list[str]) -> list[tuple[int, str]]:
     """(position, word) of each word within three words after a dropping word."""
     out = []

@@ -56,11 +56,15 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
 
 def _imperative_at(toks: list[str], stems: list[str], i: int, lex: Lexicon, before: list[Label]) -> tuple | None:
     """A word that is both one of the domain's verbs and an item's name, opening the message before an article
-    or a number ("Water the plants"): the verb of a request, not the item."""
+    or a number ("Water the plants", "Only water the ferns"): the verb of a request, not the item."""
     if stems[i] not in lex.verbs or stems[i] not in lex.item_words or i + 1 >= len(toks) \
-            or not _counts_or_determines(toks[i + 1]) or any(lab.kind != "filler" for lab in before):
+            or not _counts_or_determines(toks[i + 1]) \
+            or any(lab.kind != "filler" and lab.word not in BEFORE_A_VERB for lab in before):
         return None
     return "verb", toks[i], i + 1
+
+
+BEFORE_A_VERB = {"only", "just", "please", "then", "now", "first"}  # "only water the ferns", "please water the ..."
 
 
 def _counts_or_determines(word: str) -> bool:

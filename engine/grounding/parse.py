@@ -246,6 +246,10 @@ def _edit_words(parse: _Parse) -> None:
         if op is None:
             continue
         lab.used = True
+        if lab.word == "no" and parse.toks[lab.start + 1:lab.start + 3] == ["need", "to"]:
+            for later in labels[i + 1:i + 4]:  # "no need to dust": an action left out (``dropped_actions``)
+                later.used = True
+            continue
         if op == "plain":
             parse.doubts.append(PLAIN_DOUBT)
         elif op == "only":

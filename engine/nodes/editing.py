@@ -11,7 +11,7 @@ from ..domain.edit import Edit
 from ..domain.plan import edit_schema
 from ..domain.planner import PlanError, apply_edit, text
 from ..grounding import ground, tokenize
-from ..grounding.actions import asked_steps, context_items, dropped_actions
+from ..grounding.actions import asked_steps, context_items, dropped_actions, left_out_items
 from ..grounding.words import CHATTER, NUMBERS, stem
 from ..llm.base import LLMError
 from ..registry import Port
@@ -112,7 +112,7 @@ class ComposePlan(EngineBehaviour):
         if known:
             return self._fail(f"the steps asked for are those of {known.title}")
         mentioned = {str(a) for s in plan.steps for a in parse_call(s)[1]}
-        where = context_items(grounding, domain)
+        where = context_items(grounding, domain) | left_out_items(grounding)
         missing = [i for i in grounding.items if i not in mentioned | where and not _made_from(i, plan, domain)]
         if missing:
             return self._fail(f"the plan would leave out {missing[0].replace('_', ' ')}")
