@@ -832,3 +832,11 @@ def test_a_thing_asked_for_is_read_before_where_it_is():
     assert decide(ground("Help me get the house in order.", household), household) is None  # "in order": no place
     blanket = ground("Bring me the blanket from the lounge", household)
     assert not blanket.unknown  # a known thing, from a known place
+
+
+def test_a_clause_that_says_when_and_the_tasks_own_place_are_no_words_left_over():
+    household = load_domain("household")
+    g = ground("tidy up the lounge before the guests come", household)
+    assert not g.stray and decide(g, household).task == "tidy_the_living_room"
+    kept = ground("Tidy the living room before you vacuum the hallway", household)
+    assert decide(kept, household) is None or decide(kept, household).category != "clear"  # a verb: more asked

@@ -189,6 +189,11 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
     _counts(parse, mentions, lex)
     _request_frames(parse)
     heads, stray = _leftovers(parse, mentions)
+    own = {str(a) for m in mentions for step in domain.tasks[m.task].steps for a in step.args}
+    for lab in parse.labels:  # "tidy up the lounge": the room the task itself acts on, not a word left over
+        if lab.kind == "item" and lab.value in own and lab.word in stray:
+            stray.remove(lab.word)
+    stray = [w for w in stray if w not in _when_clauses(parse.labels, mentions)]
     labels = parse.labels
     if offered is None and previous:
         named = list(dict.fromkeys(m.task for m in ground(previous, domain, offered=[]).tasks))
@@ -204,6 +209,27 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
         offered=tuple(offered or ()), unknown=tuple(parse.unknown), doubts=tuple(dict.fromkeys(parse.doubts)),
         stray=tuple(stray), places=tuple((lab.start, lab.value) for lab in labels if lab.kind == "item"),
         words=tuple(toks))
+
+
+WHEN = {"before", "after", "when", "while", "until", "once"}  # "... before the guests come": when, not what
+
+
+def _when_clauses(labels: list[Label], mentions: list[TaskMention]) -> set[str]:
+    """The words of a clause after a named task that says when ("tidy up before the guests come"), where it
+    names nothing of the domain: circumstance, not a part of the request."""
+    out: set[str] = set()
+    after = max((m.end for m in mentions), default=None)
+    for i, lab in enumerate(labels):
+        if after is None or lab.start < after or lab.word not in WHEN:
+            continue
+        clause = []
+        for later in labels[i + 1:]:
+            if later.kind == "punct":
+                break
+            clause.append(later)
+        if clause and not any(x.kind in ("task", "item", "qty", "op", "neg", "verb") for x in clause):
+            out |= {lab.word, *(x.word for x in clause)}
+    return out
 
 
 CALLING_OFF = {"never", "nevermind", "mind", "no", "nope", "cancel", "forget", "it", "that", "oh", "ok", "okay",
