@@ -198,13 +198,19 @@ def _described_by_items(g: Grounding, domain: Domain) -> tuple[str, ...]:
 
 def _inputs(task_id: str, domain: Domain) -> set[str]:
     """The items a task uses that none of its steps makes (what it is made from)."""
+    used, made = _flows(domain.tasks[task_id], domain)
+    return used - made
+
+
+def _flows(task: Task, domain: Domain) -> tuple[set[str], set[str]]:
+    """The items a task's steps use up and the items they make."""
     used: set[str] = set()
     made: set[str] = set()
-    for step in domain.tasks[task_id].steps:
+    for step in task.steps:
         consumed, produced = domain.actions[step.action].bind(step.args)
         used |= {i for i, v in consumed.items() if v > 0}
         made |= {i for i, v in produced.items() if v > 0}
-    return used - made
+    return used, made
 
 
 def lacking(g: Grounding, domain: Domain) -> list[str]:
@@ -248,7 +254,7 @@ def _plain(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     if "plain" not in g.words or g.items or g.changes:
         return []
     task = domain.tasks[task_id]
-    made = {i for step in task.steps for i, v in domain.actions[step.action].bind(step.args)[1].items() if v > 0}
+    made = _flows(task, domain)[1]
     placed = [item for step in task.steps if (item := _put_on(domain.actions[step.action], step.args))]
     said = {stem(t) for t in g.words}
     kept = {item for item in placed if {stem(w) for w in item.split("_")} <= said}  # "plain X with Y"

@@ -193,7 +193,8 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
     for lab in parse.labels:  # "tidy up the lounge": the room the task itself acts on, not a word left over
         if lab.kind == "item" and lab.value in own and lab.word in stray:
             stray.remove(lab.word)
-    stray = [w for w in stray if w not in _when_clauses(parse.labels, mentions)]
+    when = _when_clauses(parse.labels, mentions)
+    stray = [w for w in stray if w not in when]
     labels = parse.labels
     if offered is None and previous:
         named = list(dict.fromkeys(m.task for m in ground(previous, domain, offered=[]).tasks))
