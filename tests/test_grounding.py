@@ -822,6 +822,12 @@ def test_the_shortlist_puts_the_tasks_using_a_kind_said_first():
     barista = load_domain("barista")
     coffee = of_a_kind_said(list(barista.tasks), ground("Just a coffee.", barista).as_dict(), barista)
     assert "espresso" in coffee and "flat_white" in coffee and "cup_of_english_breakfast_tea" not in coffee
+    # plainest first (fewest items: espresso, then the three six-item coffees, then mocha and cappuccino),
+    # ties in the order given: the most likely first whatever the catalogue's order
+    assert coffee[0] == "espresso" and set(coffee[1:4]) == {"americano", "caffe_latte", "flat_white"}
+    likely_first = ["flat_white", "mocha", "americano", "espresso", "caffe_latte"]
+    assert of_a_kind_said(likely_first, ground("Just a coffee.", barista).as_dict(), barista) == [
+        "espresso", "flat_white", "americano", "caffe_latte", "mocha"]
     assert of_a_kind_said(list(barista.tasks), ground("A flat white.", barista).as_dict(), barista) == []
 
 

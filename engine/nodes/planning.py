@@ -169,14 +169,17 @@ def doing_what_is_said(tasks: list[str], grounding: dict, domain) -> list[str]:
 
 
 def of_a_kind_said(tasks: list[str], grounding: dict, domain) -> list[str]:
-    """Of ``tasks``, in order, those using an item of a kind the request names ("just a coffee": the drinks
-    made with an item of kind coffee); empty when the request names a task or an item."""
+    """Of ``tasks``, those using an item of a kind the request names ("just a coffee": the drinks made with an
+    item of kind coffee), plainest first: a request that names only the kind says nothing of what else goes
+    in, so the tasks that use the fewest items are its likeliest readings (ties keep ``tasks``' order);
+    empty when the request names a task or an item."""
     if grounding.get("tasks") or grounding.get("items"):
         return []
     said = {stem(w) for w in grounding.get("words", [])}
     kinds = {k for k in domain.item_kinds if stem(k) in said}
     wanted = {name for name, item in domain.items.items() if item.kind in kinds}
-    return [t for t in tasks if task_items(t, domain) & wanted] if wanted else []
+    members = [t for t in tasks if task_items(t, domain) & wanted] if wanted else []
+    return sorted(members, key=lambda t: len(task_items(t, domain)))
 
 
 def using_what_is_named(tasks: list[str], grounding: dict, domain) -> list[str]:
