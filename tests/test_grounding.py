@@ -478,6 +478,10 @@ def test_a_question_about_what_there_is_asks_for_options(text, asks):
     ("barista", "Lovely music you're playing.", True), ("household", "You did a great job yesterday.", True),
     ("household", "Great job, could you fold the laundry now?", False),  # a request after the praise
     ("barista", "You're lovely, I'd like something sweet.", False),  # a wish after it
+    # a question how a thing is done asks to be told, whatever task it names
+    ("kitchen", "Can you tell me how to make pancakes?", True), ("barista", "How do you make a flat white?", True),
+    ("household", "Could you explain how the dishwasher is loaded?", True),
+    ("kitchen", "How about pancakes?", False), ("barista", "How do I get a flat white?", False),  # asks for it
 ])
 def test_a_question_about_something_else_is_small_talk(domain, text, other):
     from engine.grounding.decide import asks_about_something_else
@@ -829,6 +833,20 @@ def test_the_shortlist_puts_the_tasks_using_a_kind_said_first():
     assert of_a_kind_said(likely_first, ground("Just a coffee.", barista).as_dict(), barista) == [
         "espresso", "flat_white", "americano", "caffe_latte", "mocha"]
     assert of_a_kind_said(list(barista.tasks), ground("A flat white.", barista).as_dict(), barista) == []
+
+
+def test_leaving_out_what_the_task_does_not_use_is_no_reason_to_give_up_its_best_reading():
+    barista = load_domain("barista")
+    g = ground("Latte, soy milk, no sugar.", barista)
+    assert decide(g, barista) is None  # not sure enough to act on
+    best = decide(g, barista, lenient=True)
+    assert best.category == "modification" and best.edit.swap == (("whole_milk", "soy_milk"),) and not best.edit.remove
+
+
+def test_a_task_named_in_part_only_by_words_another_says_with_more_is_not_named():
+    assert ground("I'd like the peanut butter sandwich", KITCHEN).partial == ("peanut_butter_and_jelly_sandwich",)
+    assert set(ground("I want a sandwich.", KITCHEN).partial) == {"bacon_and_egg_sandwich",
+                                                                   "peanut_butter_and_jelly_sandwich"}  # a tie
 
 
 def test_a_thing_asked_for_is_read_before_where_it_is():

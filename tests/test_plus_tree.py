@@ -127,6 +127,20 @@ def test_tasks_named_in_part_are_offered_when_no_plan_can_be_made():
     assert "bacon and egg sandwich" not in reply.text  # only what it named, not the whole catalogue
 
 
+def test_one_task_named_in_part_is_asked_about_and_a_yes_runs_it():
+    """On the offline default: "the peanut butter sandwich" names one task in part (every sandwich shares only
+    a word it says), so the robot asks about that one; a change of it the planner cannot make keeps its
+    reason."""
+    with Session(TREE, "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:
+        asked = s.send("I'd like the peanut butter sandwich")
+        done = s.send("yes")
+    assert asked.category == "ambiguous" and asked.text == "Did you mean the peanut butter and jelly sandwich?"
+    assert done.done and done.task == "peanut_butter_and_jelly_sandwich"
+    with Session(TREE, "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:
+        declined = s.send("I'd like the peanut butter sandwich but with extra jelly")
+    assert declined.category == "infeasible" and "always uses the same amount of jelly" in declined.text
+
+
 def test_a_request_for_a_pick_is_an_offer_when_no_check_settles_it():
     s = uninformative_session()
     reply = s.send("hmm, what would you suggest")

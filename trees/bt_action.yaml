@@ -134,9 +134,10 @@ subtrees:
         name: say candidates
         category: ambiguous
         text: >-
-          {% if candidates %}I found more than one thing that could fit. Which one do you mean?
-          {% for c in candidates %}Option {{ loop.index }}: {{ c.title }}. {% endfor %}Or would you
-          like something else?{% else %}I couldn't quite understand your request. Could you tell me
+          {% if candidates | length == 1 %}{% if candidates[0].doing %}Shall I {{ candidates[0].title
+          }}?{% else %}Did you mean the {{ candidates[0].title }}?{% endif %}{% elif candidates %}I found
+          more than one thing that could fit. Which one do you mean? {% for c in candidates %}Option {{
+          loop.index }}: {{ c.title }}. {% endfor %}Or would you like something else?{% else %}I couldn't quite understand your request. Could you tell me
           a bit more about what you would like?{% endif %}
       - {type: await_user, name: wait for choice}
 

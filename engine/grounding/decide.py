@@ -14,7 +14,7 @@ from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PLAIN_DOUBT, Grounding
 from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL,
-                    SOCIAL_COMPANY, VAGUE, WH, stem, tokenize)
+                    SOCIAL_COMPANY, SUBJECTS, VAGUE, WH, stem, tokenize)
 
 COMBINING = ("and", "then", "plus", "also", ",")  # "X and then Y", "an X and a Y": both, one after the other
 
@@ -223,11 +223,13 @@ def lacking(g: Grounding, domain: Domain) -> list[str]:
 
 
 def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
-    """Whether every item the message names is in the edited task (its own, or added or swapped in)."""
+    """Whether every item the message names is in the edited task (its own, or added or swapped in), or one
+    it asks to leave out."""
     present = set(_task_amounts(domain.tasks[edit.base_task], domain)) | edit.items()
     for task_id in edit.then:
         present |= set(_task_amounts(domain.tasks[task_id], domain))
-    return all(item in present for item in g.items)
+    left_out = {c.get("item") for c in g.changes if c["op"] == "remove"}
+    return all(item in present | left_out for item in g.items)
 
 
 def _just_so_many(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
@@ -361,6 +363,8 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
         item: str = c.get("item") or ""  # a swap names none ("" is no item's name)
         if op == "remove" and item in present:
             remove.append(item)
+        elif op == "remove" and lenient and item in domain.items:
+            continue  # "a latte, no sugar": there is none to leave out
         elif op == "swap" and (c["old"] in present or c["old"] in named) and c["new"] != c["old"]:
             swap.append((c["old"], c["new"]))
         elif op == "only" and lenient and item in named:
@@ -498,9 +502,11 @@ def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
     task, item, change or thing asked for, nor a word of the domain's vocabulary or a word that asks what
     there is."""
     g = grounding
+    toks = [t for t in g.words if t not in PUNCT]
+    if _asks_how_it_is_done(toks):
+        return True
     if g.tasks or g.changes or g.quantities or asks_for_options(g, domain):
         return False
-    toks = [t for t in g.words if t not in PUNCT]
     if _asks_after_a_fact(toks) or _praises(toks):
         return True
     if g.heads or g.partial or g.items or g.unknown:
@@ -535,6 +541,21 @@ def _asks_after_a_fact(toks: list[str]) -> bool:
     if first == "why" and "not" in toks[at:at + 4]:
         return False
     return not _requests(toks) and not {"should", "shall"} & set(toks)
+
+
+TELLING = {"tell", "explain", "describe", "teach"}
+ASKERS = (SUBJECTS - {"the", "a", "an", "any", "this", "that", "it", "there"}) | {"one", "people"}
+
+
+def _asks_how_it_is_done(toks: list[str]) -> bool:
+    """A question how a thing is done, to be told, not to have it done ("how do you make X?", "can you tell
+    me how to make X?", "explain how X is made"), whatever it names; not "how about X?", "how would you like
+    it?" nor "how do I get X?"."""
+    at = next((k for k, t in enumerate(toks) if t not in FILLER and t not in CHATTER), len(toks))
+    first, second, third, fourth = (toks + ["", "", "", ""])[at:at + 4]
+    if first == "how" and second in {"do", "does", "did"} and third in ASKERS:
+        return fourth not in {"get", "order", "have", "ask"}  # "how do I get X?" asks for X
+    return any(t in TELLING and "how" in toks[k + 1:k + 4] for k, t in enumerate(toks))
 
 
 def _praises(toks: list[str]) -> bool:

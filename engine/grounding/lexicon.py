@@ -244,14 +244,15 @@ def unknown_word(word: str, lex: Lexicon) -> bool:
 def find_tasks(stems: list[str], lex: Lexicon) -> tuple[list[TaskMention], dict[int, tuple], set[str]]:
     """Strong task mentions (non-overlapping, ties kept), their positions, and partly named tasks."""
     best: dict[str, tuple[_Match, Phrase]] = {}
-    partial: set[str] = set()
+    partial: dict[str, list[set[int]]] = {}
     for phrase in lex.task_phrases:
         m = _match(phrase, stems, lex)
         if m is None:
             continue
         if m.missing and not m.noisy:
-            if any(stems[j] not in FILLER for j in m.positions):
-                partial.add(phrase.ref)
+            said = {j for j in m.positions if stems[j] not in FILLER}
+            if said:
+                partial.setdefault(phrase.ref, []).append(said)
             continue
         old = best.get(phrase.ref)
         if old is None or m.key() > old[0].key():
@@ -267,7 +268,16 @@ def find_tasks(stems: list[str], lex: Lexicon) -> tuple[list[TaskMention], dict[
     chosen.sort(key=lambda mp: mp[0].start)
     mentions = [TaskMention(p.ref, round(m.score, 3), m.start, m.end, m.noisy, round(m.heard, 3)) for m, p in chosen]
     positions = {j: (i, p.ref) for i, (m, p) in enumerate(chosen) for j in _span(m, stems)}
-    return mentions, positions, partial - {m.task for m in mentions}
+    return mentions, positions, _undominated(partial) - {m.task for m in mentions}
+
+
+def _undominated(partial: dict[str, list[set[int]]]) -> set[str]:
+    """The tasks named in part, less those whose every match is only words that another task's match says
+    with more ("a chai latte" of the drinks "chai tea latte" and "caffe latte": the chai one, not every
+    latte)."""
+    matches = [(task, said) for task, sets in partial.items() for said in sets]
+    return {task for task, sets in partial.items()
+            if not all(any(other != task and said < more for other, more in matches) for said in sets)}
 
 
 def _span(m: _Match, stems: list[str]) -> list[int]:

@@ -57,7 +57,7 @@ class GroundRequest(EngineBehaviour):
                               "limits": limits.as_dict() if limits else None, "social": list(talk),
                               **{reading: Decision("ambiguous").as_dict() if asks == reading else None
                                  for reading in ("catalogue", "pick")},
-                              "in_part": _named_in_part(grounding), "lacking": lacking(grounding, domain)})
+                              "in_part": _named_in_part(grounding, domain), "lacking": lacking(grounding, domain)})
         self.runtime.note(self, tasks=[m.task for m in grounding.tasks], items=list(grounding.items),
                           changes=list(grounding.changes), unknown=[u["text"] for u in grounding.unknown],
                           doubts=list(grounding.doubts), stray=list(grounding.stray),
@@ -74,12 +74,19 @@ def _names_its_task(grounding, decision: Decision, domain) -> bool:
         not any(is_vague(toks, k) or stem(t) in vague for k, t in enumerate(toks))
 
 
-def _named_in_part(grounding) -> dict | None:
+def _named_in_part(grounding, domain) -> dict | None:
     """Ambiguous among the tasks a message names only in part ("the X one or the Y one"), when it names two
-    to four of them and no task in full: the candidates to offer once no plan or check settled it."""
+    to four of them and no task in full: the candidates to offer once no plan or check settled it. One task
+    is asked about ("Did you mean the X?") where two or more words of its title are said and no change was
+    asked of it (a change the planner could not make is declined with its reason)."""
     tasks = list(dict.fromkeys([*grounding.partial, *grounding.heads]))
-    if grounding.tasks or not 2 <= len(tasks) <= 4:
+    if grounding.tasks or not 1 <= len(tasks) <= 4:
         return None
+    if len(tasks) == 1:
+        said = {stem(w) for w in grounding.words if w not in FILLER | GLUE}
+        title = {stem(w) for w in domain.tasks[tasks[0]].title.lower().split()}
+        if grounding.changes or len(title & said) < 2:
+            return None
     return Decision("ambiguous", candidates=tuple(tasks)).as_dict()
 
 
