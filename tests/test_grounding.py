@@ -843,6 +843,35 @@ def test_leaving_out_what_the_task_does_not_use_is_no_reason_to_give_up_its_best
     assert best.category == "modification" and best.edit.swap == (("whole_milk", "soy_milk"),) and not best.edit.remove
 
 
+def test_an_answer_revises_the_proposed_edit():
+    from engine.domain.edit import Edit
+    from engine.grounding.decide import revision
+
+    proposed = Edit("full_english_breakfast", remove=("grilled_tomatoes",))
+    more = revision(proposed, ground("Yes, but without the beans too.", KITCHEN), KITCHEN)
+    assert more.remove == ("grilled_tomatoes", "beans")
+    assert revision(proposed, ground("no, make it plain", KITCHEN), KITCHEN).is_empty  # back to the task as it is
+    assert revision(proposed, ground("yes please", KITCHEN), KITCHEN) is None  # no change asked
+    assert revision(proposed, ground("the pancakes instead", KITCHEN), KITCHEN) is None  # another task
+
+
+def test_a_later_edit_goes_on_top_of_an_earlier_one():
+    from engine.domain.edit import Edit
+
+    earlier = Edit("t", remove=("a",), add=("b",), swap=(("m", "n"),), scale={"c": 2.0})
+    later = earlier.revised_by(Edit("t", remove=("b",), add=("a",), swap=(("m", "o"),), set={"c": 3}))
+    assert later.remove == ("b",) and later.add == () and later.swap == (("m", "o"),)
+    assert later.scale == {"c": 2.0} and later.set == {"c": 3}
+
+
+def test_a_no_that_calls_off_what_came_before_is_no_edit():
+    for text in ("No, I'd rather have the pancakes.", "no wait, the pancakes instead"):
+        g = ground(text, KITCHEN)
+        assert not g.doubts and not g.stray and not g.changes, text
+        assert decide(g, KITCHEN).task == "pancakes_with_maple_syrup_and_berries"
+    assert ground("No bacon, please", KITCHEN).changes == ({"op": "remove", "item": "bacon"},)
+
+
 def test_a_task_named_in_part_only_by_words_another_says_with_more_is_not_named():
     assert ground("I'd like the peanut butter sandwich", KITCHEN).partial == ("peanut_butter_and_jelly_sandwich",)
     assert set(ground("I want a sandwich.", KITCHEN).partial) == {"bacon_and_egg_sandwich",

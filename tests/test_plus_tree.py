@@ -141,6 +141,44 @@ def test_one_task_named_in_part_is_asked_about_and_a_yes_runs_it():
     assert declined.category == "infeasible" and "always uses the same amount of jelly" in declined.text
 
 
+def offline(domain="kitchen"):
+    return Session(TREE, domain, NoLLM(), calibration=heads_alone(domain))
+
+
+def test_an_answer_that_changes_the_proposal_is_proposed_again_revised():
+    with offline() as s:
+        s.send("Full English without the tomatoes, please.")
+        revised = s.send("Yes, but without the beans too.")
+        done = s.send("yes")
+    assert revised.category == "modification" and not revised.done and revised.proposal is not None
+    assert revised.text == "This is a new set of steps: full English breakfast without tomatoes and beans. Shall I go ahead?"
+    steps = str(done.plan)
+    assert done.done and "grill_tomatoes" not in steps and "heat_beans" not in steps and "grill_sausages" in steps
+    with offline("barista") as s:
+        s.send("A mocha without cream")
+        milk = s.send("yes but with oat milk")
+    assert "without whipped cream with oat milk instead of whole milk" in milk.text and not milk.done
+
+
+def test_make_it_plain_answers_a_proposal_with_the_task_as_it_is():
+    with offline() as s:
+        s.send("Quesadilla please, with extra cheese")
+        plain = s.send("no, make it plain")
+    assert plain.done and plain.task == "bean_and_cheese_quesadilla" and plain.category == "clear"
+
+
+def test_a_new_request_in_answer_to_a_proposal_is_taken_as_one():
+    with offline() as s:
+        s.send("Full English without the tomatoes, please.")
+        other = s.send("No, I'd rather have the pancakes.")
+    assert other.done and other.task == "pancakes_with_maple_syrup_and_berries"
+    with offline() as s:  # a plain no still drops the proposal and asks
+        s.send("Full English without the tomatoes, please.")
+        no = s.send("No, actually, forget that.")
+        assert not no.done and no.text == "All right, I won't do that. What would you like instead?"
+        assert s.blackboard_values().get("plan") is None
+
+
 def test_a_request_for_a_pick_is_an_offer_when_no_check_settles_it():
     s = uninformative_session()
     reply = s.send("hmm, what would you suggest")

@@ -35,6 +35,16 @@ root:
           name: accept or reject
           children:
             - type: sequence
+              name: changed
+              children:  # "yes, but without the X too": the revised plan is proposed; "make it plain": as it is
+                - {type: revise_proposal, name: answer changes the proposal}
+                - {type: unset_key, name: drop the proposal, key: plan}
+                - type: selector
+                  name: revised plan or the task itself
+                  children:
+                    - {type: subtree, name: propose revised edit, ref: propose_edit}
+                    - {type: execute, name: execute the task as it is, task: task, category: clear}
+            - type: sequence
               name: accepted
               children:
                 - {type: confirm, name: user agrees, prompt: user_agrees}
@@ -42,8 +52,9 @@ root:
                 - {type: unset_key, name: forget plan, key: plan}
             - type: sequence
               name: rejected
-              children:
+              children:  # "no wait, the X instead" is a new request: the proposal is dropped, the tree goes on
                 - {type: unset_key, name: drop plan, key: plan}
+                - {type: inverter, name: not a new request, children: [{type: asks_anew, name: names another task}]}
                 - type: say
                   name: ask for new request
                   category: modification

@@ -44,6 +44,19 @@ class Edit:
             named |= {old, new}
         return named - {ALL}
 
+    def revised_by(self, later: Edit) -> Edit:
+        """This edit with a later one of the same task on top ("yes, but without the X too"): what the later
+        one adds back is no longer left out, its swaps, scales and counts replace this one's for the same
+        item, and what it leaves out is dropped from this one's additions."""
+        remove = [i for i in self.remove if i not in later.add and i not in dict(later.swap).values()]
+        add = [i for i in self.add if i not in later.remove] + [i for i in later.add if i not in self.remove]
+        swap = [(o, n) for o, n in self.swap if o not in dict(later.swap) and n not in later.remove]
+        return Edit(self.base_task, tuple(dict.fromkeys([*remove, *later.remove])), tuple(dict.fromkeys(add)),
+                    (*swap, *later.swap), {**{k: v for k, v in self.scale.items() if k not in later.remove},
+                                           **later.scale},
+                    {**{k: v for k, v in self.set.items() if k not in later.remove}, **later.set},
+                    tuple(dict.fromkeys([*self.then, *later.then])))
+
     def as_dict(self) -> dict[str, Any]:
         """The JSON shape (``edit_schema``): empty fields left out."""
         out: dict[str, Any] = {"base_task": self.base_task}
@@ -69,8 +82,9 @@ class Edit:
                    {k: float(v) for k, v in value.get("scale", {}).items()},
                    {k: int(v) for k, v in value.get("set", {}).items()}, tuple(value.get("then", ())))
 
-    def describe(self) -> str:
-        """In words, for explanations and traces: ``<task> without X, with Y instead of Z``."""
+    def describe(self, title: str | None = None) -> str:
+        """In words, for explanations and traces: ``<task> without X, with Y instead of Z`` (``title``: the
+        task's, else its id in words)."""
 
         def words(name: str) -> str:
             return name.replace("_", " ")
@@ -88,4 +102,4 @@ class Edit:
         for item, count in self.set.items():
             parts.append(f"with {count} {words(item)}")
         parts += [f"and then {words(task)}" for task in self.then]
-        return words(self.base_task) + (" " + ", ".join(parts) if parts else "")
+        return (title or words(self.base_task)) + (" " + ", ".join(parts) if parts else "")

@@ -62,7 +62,7 @@ def apply_edit(edit: Edit, domain: Domain) -> Plan:
     planner.check_totals(steps)
     for task_id in edit.then:
         steps = _followed_by(steps, Planner(domain, task_id).base, domain)
-    plan = Plan([text(s) for s in steps], edit.describe())
+    plan = Plan([text(s) for s in steps], edit.describe(domain.tasks[edit.base_task].title))
     report = check_plan(plan, domain)
     if not report.valid:  # a planner bug, never the user's: say so plainly
         raise PlanError("the edited plan does not check out: " + "; ".join(report.messages()))

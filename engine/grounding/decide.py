@@ -393,6 +393,24 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
                 counts)
 
 
+def revision(edit: Edit, g: Grounding, domain: Domain) -> Edit | None:
+    """The proposed ``edit`` revised by an answer that asks a change of it and names no other task ("yes, but
+    without the X too", "no, make it plain", "with Y instead", "actually, leave the X in"); None when the
+    answer asks no change of it, or one that makes no sense for its task. "Plain" starts again from the task
+    as it is, less what it only puts on."""
+    task = edit.base_task
+    if {m.task for m in g.tasks} - {task} or g.unknown or g.option is not None or task not in domain.tasks:
+        return None
+    plain = "plain" in g.words and not g.items and not g.changes
+    changes = (*g.changes, *_plain(g, task, domain))
+    if not changes and not plain:
+        return None
+    later = _edit(task, tuple(changes), domain, lenient=True)
+    if later is None:
+        return None
+    return (Edit(task, then=edit.then) if plain else edit).revised_by(later)
+
+
 def _in_title(item: str, task_id: str, domain: Domain) -> bool:
     """Whether the task's title names ``item`` (by its name or a synonym)."""
     title = {stem(w) for w in tokenize(domain.tasks[task_id].title)}

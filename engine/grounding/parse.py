@@ -185,7 +185,7 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
     for m in mentions:
         if m.noisy and m.heard < 0.5:  # one word of a three-word name heard, the rest a guess
             parse.doubts.append(f"most of the name of {m.task} was not heard as said")
-    _edit_words(parse)
+    _edit_words(parse, mentions)
     _counts(parse, mentions, lex)
     _request_frames(parse)
     heads, stray = _leftovers(parse, mentions)
@@ -234,7 +234,7 @@ def _when_clauses(labels: list[Label], mentions: list[TaskMention]) -> set[str]:
 
 
 CALLING_OFF = {"never", "nevermind", "mind", "no", "nope", "cancel", "forget", "it", "that", "oh", "ok", "okay",
-               "well", "actually", "then"}
+               "well", "actually", "then", "wait", "sorry"}
 
 
 def _calls_off_before(toks: list[str], at: int, mentions: list[TaskMention]) -> bool:
@@ -258,11 +258,18 @@ def _is_question(toks: list[str]) -> bool:
     return words[0] in AUX_QUESTION and len(words) > 1 and words[1] in SUBJECTS
 
 
-def _edit_words(parse: _Parse) -> None:
-    """Edit words (without, extra, swap, instead of...) and the items in the slot after each."""
+def _edit_words(parse: _Parse, mentions: list[TaskMention]) -> None:
+    """Edit words (without, extra, swap, instead of...) and the items in the slot after each; a "no" that
+    calls off what came before ("No, the X instead.", "no wait, ...") is none."""
     labels = parse.labels
     for i, lab in enumerate(labels):
         if lab.used:
+            continue
+        if lab.word == "no" and _calls_off_before(parse.toks, lab.start, mentions):
+            for later in labels[i:]:  # the words of the sentence that calls off ("no wait,")
+                if later.kind == "punct":
+                    break
+                later.used = True
             continue
         op = lab.value if lab.kind == "op" else None
         if lab.kind == "conj" and lab.value == "and" and (p := previous_label(labels, i)) and p.kind == "task" \

@@ -23,7 +23,7 @@ FILLER = {
     "there", "here", "one", "ones", "up", "top", "side", "added", "well", "as", "bit", "little", "portion",
     "serving", "piece", "lot", "lots", "time", "kind", "if", "mind", "much", "very", "robot", "exactly",
     "fetch", "bring", "prepare", "grab", "ready", "whenever", "possible", "once", "amount", "quantity",
-    "helping", "better", "best",
+    "helping", "better", "best", "rather", "instead",
 } | DETERMINERS
 # Words that count an item in its own units ("two slices of cake", "three scoops of ice cream"), read as filler
 # (stemmed) unless the domain names them as an item.

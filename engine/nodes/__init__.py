@@ -6,13 +6,13 @@ from ..registry import NodeManifest, NodeRegistry
 from . import blackboard, composites, decorators
 from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
 from .editing import ComposePlan, PlanEdit
-from .grounding import CatalogueGuard, GroundingAccounts, GroundRequest
+from .grounding import AsksAnew, CatalogueGuard, GroundingAccounts, GroundRequest, ReviseProposal
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
 from .planning import Execute, KnowNo, Shortlist, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
           Execute, GroundRequest, CatalogueGuard, PlanEdit, ComposePlan, Shortlist,
-          GroundingAccounts)
+          GroundingAccounts, ReviseProposal, AsksAnew)
 
 
 def _subtree(spec, children, context):

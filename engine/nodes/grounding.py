@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
+from ..domain.edit import Edit
 from ..domain.planner import PlanError, apply_edit
 from ..grounding import Decision, decide, ground, similarity, sound, stem, tokenize
 from ..grounding.actions import action_verbs, verb_forms
-from ..grounding.decide import asks_about_something_else, asks_for_options, lacking, social
+from ..grounding.decide import asks_about_something_else, asks_for_options, lacking, revision, social
 from ..grounding.lexicon import lexicon
 from ..grounding.parse import PARTICLES
 from ..grounding.words import CHATTER, FILLER, GLUE, OPS_WORDS, VAGUE, is_vague
@@ -172,6 +173,44 @@ class CatalogueGuard(EngineBehaviour):
         self.runtime.note(self, decides=wanted, decision=wanted, task=decision["task"],
                           candidates=decision["candidates"], reason=decision["reason"] or None)
         return Status.SUCCESS
+
+
+@leaf("revise_proposal", "condition",
+      "Succeed when the answer to a proposed edit asks a change of it and names no other task ('yes, but "
+      "without the X too', 'no, make it plain', 'with oat milk instead'), writing the revised edit (empty when "
+      "it comes back to the task as it is); fail otherwise (no LLM call).",
+      ports=(Port("edit", "in", "The edit proposed.", "edit"),
+             Port("output", "out", "Where to write the revised edit.", "edit"),
+             Port("task", "out", "The task the edit changes.", "task")))
+class ReviseProposal(EngineBehaviour):
+    """``revise_proposal``: an answer to a proposal that changes it."""
+    def run(self) -> Status:
+        """SUCCESS with the revised edit written, else FAILURE."""
+        domain = self.runtime.domain
+        proposed = self.read("edit")
+        if not proposed:
+            self.runtime.note(self, revised=None, why="no edit was proposed")
+            return Status.FAILURE
+        edit = Edit.from_dict(proposed) if isinstance(proposed, dict) else proposed
+        revised = revision(edit, ground(self.runtime.conversation().user_input, domain), domain)
+        self.runtime.note(self, revised=revised.as_dict() if revised else None)
+        if revised is None:
+            return Status.FAILURE
+        self.write("output", revised.as_dict())
+        self.write("task", task_dict(domain.tasks[revised.base_task]))
+        return Status.SUCCESS
+
+
+@leaf("asks_anew", "condition",
+      "Succeed when the answer to a proposal names a known task in full: a new request ('no wait, the X "
+      "instead'), so the tree drops the proposal and takes the message as one; fail otherwise (no LLM call).")
+class AsksAnew(EngineBehaviour):
+    """``asks_anew``: an answer to a proposal that is a new request."""
+    def run(self) -> Status:
+        """SUCCESS when the message names a known task in full, else FAILURE."""
+        named = [m.task for m in ground(self.runtime.conversation().user_input, self.runtime.domain).tasks]
+        self.runtime.note(self, names=named)
+        return Status.SUCCESS if named else Status.FAILURE
 
 
 @leaf("grounding_accounts", "condition",
