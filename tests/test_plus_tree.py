@@ -167,6 +167,19 @@ def test_make_it_plain_answers_a_proposal_with_the_task_as_it_is():
     assert plain.done and plain.task == "bean_and_cheese_quesadilla" and plain.category == "clear"
 
 
+def test_a_change_of_the_proposal_that_cannot_be_made_runs_nothing_and_says_why():
+    with offline() as s:
+        s.send("Pancakes without berries")
+        jelly = s.send("and with jelly")
+        assert not jelly.done and jelly.category == "infeasible" and s.blackboard_values().get("plan") is None
+    assert jelly.text == ("I'm sorry, but I can't make that change: none of my steps can add jelly (nor anything "
+                          "made from it). Would you like something else?")
+    with offline() as s:  # a count said again replaces the one proposed
+        s.send("Could I have the bacon and egg sandwich with two eggs?")
+        three = s.send("three eggs actually")
+    assert "3 egg" in three.text and not three.done
+
+
 def test_a_new_request_in_answer_to_a_proposal_is_taken_as_one():
     with offline() as s:
         s.send("Full English without the tomatoes, please.")

@@ -36,14 +36,30 @@ root:
           children:
             - type: sequence
               name: changed
-              children:  # "yes, but without the X too": the revised plan is proposed; "make it plain": as it is
+              children:  # "yes, but without the X too": the revised plan is proposed, or why it cannot be
                 - {type: revise_proposal, name: answer changes the proposal}
                 - {type: unset_key, name: drop the proposal, key: plan}
                 - type: selector
-                  name: revised plan or the task itself
+                  name: revised plan or why not
                   children:
                     - {type: subtree, name: propose revised edit, ref: propose_edit}
-                    - {type: execute, name: execute the task as it is, task: task, category: clear}
+                    - type: sequence
+                      name: cannot revise
+                      children:
+                        - {type: unset_key, name: drop the unchecked plan, key: plan}
+                        - type: say
+                          name: say why the change cannot be made
+                          category: infeasible
+                          text: >-
+                            I'm sorry, but I can't make that change{% if edit_errors %}: {{ edit_errors[0]
+                            }}{% endif %}. Would you like something else?
+                        - {type: await_user, name: wait after the change}
+            - type: sequence
+              name: back to the task as it is
+              children:  # "no, make it plain"
+                - {type: revise_proposal, name: answer asks for the task as it is, as_it_is: true}
+                - {type: unset_key, name: drop the changed proposal, key: plan}
+                - {type: execute, name: execute the task as it is, task: task, category: clear}
             - type: sequence
               name: accepted
               children:

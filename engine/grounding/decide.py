@@ -395,14 +395,19 @@ def _edit(task_id: str, changes: tuple[dict, ...], domain: Domain, lenient: bool
 
 def revision(edit: Edit, g: Grounding, domain: Domain) -> Edit | None:
     """The proposed ``edit`` revised by an answer that asks a change of it and names no other task ("yes, but
-    without the X too", "no, make it plain", "with Y instead", "actually, leave the X in"); None when the
-    answer asks no change of it, or one that makes no sense for its task. "Plain" starts again from the task
-    as it is, less what it only puts on."""
+    without the X too", "no, make it plain", "with Y instead", "make it Y": an item named alone goes in, in
+    the place of the task's own of its kind where it has one); None when the answer asks no change of it, or
+    one that makes no sense for its task. "Plain" starts again from the task as it is, less what it only
+    puts on."""
     task = edit.base_task
     if {m.task for m in g.tasks} - {task} or g.unknown or g.option is not None or task not in domain.tasks:
         return None
     plain = "plain" in g.words and not g.items and not g.changes
-    changes = (*g.changes, *_plain(g, task, domain))
+    changed = {c.get("item") for c in g.changes}
+    counted = tuple({"op": "add", "item": q["ref"], "count": int(q["value"])} for q in g.quantities
+                    if q["of"] == "item" and q["ref"] not in changed)  # "three shots actually"
+    bare = () if g.changes or counted else tuple({"op": "add", "item": i, "count": None} for i in g.items)
+    changes = (*g.changes, *counted, *bare, *_plain(g, task, domain))  # bare: "make it soy"
     if not changes and not plain:
         return None
     later = _edit(task, tuple(changes), domain, lenient=True)

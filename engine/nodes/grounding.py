@@ -177,8 +177,11 @@ class CatalogueGuard(EngineBehaviour):
 
 @leaf("revise_proposal", "condition",
       "Succeed when the answer to a proposed edit asks a change of it and names no other task ('yes, but "
-      "without the X too', 'no, make it plain', 'with oat milk instead'), writing the revised edit (empty when "
-      "it comes back to the task as it is); fail otherwise (no LLM call).",
+      "without the X too', 'with oat milk instead'), writing the revised edit; with `as_it_is`, only when the "
+      "answer comes back to the task as it is ('no, make it plain'); fail otherwise (no LLM call).",
+      params={"as_it_is": {"type": "boolean", "default": False,
+                           "description": "Succeed only when the revised edit changes nothing: the answer asks "
+                                          "for the known task itself; otherwise only when it changes something."}},
       ports=(Port("edit", "in", "The edit proposed.", "edit"),
              Port("output", "out", "Where to write the revised edit.", "edit"),
              Port("task", "out", "The task the edit changes.", "task")))
@@ -194,7 +197,7 @@ class ReviseProposal(EngineBehaviour):
         edit = Edit.from_dict(proposed) if isinstance(proposed, dict) else proposed
         revised = revision(edit, ground(self.runtime.conversation().user_input, domain), domain)
         self.runtime.note(self, revised=revised.as_dict() if revised else None)
-        if revised is None:
+        if revised is None or revised.is_empty != bool(self.params.get("as_it_is")):
             return Status.FAILURE
         self.write("output", revised.as_dict())
         self.write("task", task_dict(domain.tasks[revised.base_task]))
