@@ -140,6 +140,24 @@ def test_a_domain_without_heads_runs_on_the_cross_domain_prior(tmp_path):
     assert any(n.get("scorer") == "prior" for n in reply.notes) and not reply.done
 
 
+def test_a_model_a_domain_never_measured_writes_only_what_is_checked_where_it_was_weak_elsewhere(tmp_path):
+    from engine.runtime.calibration_data import attach
+    from engine.runtime.scoring import Scorers
+
+    folder = tmp_path / "barista"
+    shutil.copytree(Path("domains/barista"), folder, ignore=shutil.ignore_patterns("calibrated"))
+    domain = load_domain(folder)
+    attached = attach(domain.path, "embedded/smollm2", None)
+    assert attached.calibration is None and {c.domain for c in attached.elsewhere} == {"kitchen", "barista",
+                                                                                      "household"}
+    scorers = Scorers(domain, attached, "auto")
+    says, why = scorers.model_writes("explain_plan")
+    assert not says and "not calibrated on this domain" in why  # SmolLM2's texts: the templates
+    assert scorers.model_writes("generate_plan", checked=True)[0]  # its plans still go to the checker
+    unknown = Scorers(domain, attach(domain.path, "some/other-model", None), "auto")
+    assert unknown.model_writes("explain_plan")[0]  # measured nowhere: trusted, behind the guard
+
+
 def test_a_broken_heads_file_is_reported_and_ignored(tmp_path):
     folder = tmp_path / "household"
     shutil.copytree(Path("domains/household"), folder)

@@ -191,3 +191,23 @@ def test_the_output_shown_is_what_the_command_prints(command, expected, workspac
     main(shlex.split(command)[1:])
     captured = capsys.readouterr()
     assert captured.out + captured.err == expected
+
+
+def test_the_tutorial_domain_is_read_as_its_author_would_expect(workspace: Path):
+    """Generic grounding and planning on a domain the engine was not written for: a number before the name
+    of the task's own books counts the books; a dropped step keeps what the task is for; "X instead" puts
+    the shelf said in the place of the task's own; a plan of closing steps alone does nothing."""
+    from engine.domain.compose import compose
+    from engine.domain.plan import Plan, check_plan
+    from engine.grounding import decide, ground
+
+    library = load_domain(workspace / "my_domains" / "library")
+    five = decide(ground("Shelve five novels.", library), library, lenient=True)
+    assert five.edit.set == {"novels": 5} and not five.edit.scale
+    base = [(s.action, tuple(s.args)) for s in library.tasks["shelve_novels"].steps]
+    unsorted = compose([], library, base, drop=["sort_books"]).steps
+    assert unsorted == ["check_in(novels, 4)", "shelve(carried_novels, fiction_shelves, 4)", "return_to_desk()"]
+    moved = decide(ground("Shelve the novels on the reference shelves instead.", library), library, lenient=True)
+    assert moved.edit.swap == (("fiction_shelves", "reference_shelves"),)
+    idle = check_plan(Plan(["return_to_desk()", "return_to_desk()"]), library)
+    assert not idle.valid and "does nothing but end" in " ".join(idle.messages())

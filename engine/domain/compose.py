@@ -56,7 +56,9 @@ def _closing(base: Sequence[PlanStep], wanted: Sequence[PlanStep], domain: Domai
 
 def _without_helpers(steps: list[PlanStep], needed: set[str], domain: Domain) -> list[PlanStep]:
     """``steps`` without those that only made or gave back what dropped steps needed (the tool fetched for
-    them and put away after): every step left touching such an item makes it or uses it up."""
+    them and put away after): every step left touching such an item makes it or uses it up. Steps that would
+    leave nothing of the task are no helpers but the task itself (the books checked in and shelved, when only
+    their sorting is dropped)."""
     out = list(steps)
     for item in needed:
         touching = [s for s in out if item in domain.actions[s[0]].net(s[1])]
@@ -64,7 +66,7 @@ def _without_helpers(steps: list[PlanStep], needed: set[str], domain: Domain) ->
                 not any(item in consumes and item in produces for consumes, produces in
                         (domain.actions[name].bind(args) for name, args in out)):
             out = [s for s in out if s not in touching]
-    return out
+    return out or list(steps)
 
 
 def _settle(steps: list[PlanStep], domain: Domain) -> list[PlanStep]:

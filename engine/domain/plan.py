@@ -101,7 +101,8 @@ def _action_text(entry: Any, index: int) -> str:
 def check_plan(plan: Plan, domain: Domain) -> Report:
     """Every problem of a plan, by step: each call (action, argument count, types, bounds), then a
     simulation of the stock (nothing used before it is made or beyond what is in stock; nothing of a
-    ``plans.use_up`` kind left over), the length, and how it ends."""
+    ``plans.use_up`` kind left over), the length, and how it ends (a plan of closing steps alone does
+    nothing)."""
     report = Report(plan)
     problems = report.problems
     if not plan.steps:
@@ -130,6 +131,9 @@ def check_plan(plan: Plan, domain: Domain) -> Report:
         if last not in domain.plan_end:
             problems.append(PlanProblem(len(plan.steps), "the plan must end with "
                                     + " or ".join(f"{a}()" for a in domain.plan_end)))
+        if all(c is not None and c[0].name in domain.plan_end for c in calls):
+            problems.append(PlanProblem(1, "the plan does nothing but end", "write the calls that perform the "
+                                                                           "task before the closing one"))
     problems.sort(key=lambda p: p.step)
     return report
 

@@ -12,7 +12,7 @@ from ..domain.edit import ALL, Edit
 from ..domain.params import placing
 from ..domain.simulation import item_limit
 from .lexicon import Lexicon, lexicon, unknown_word
-from .parse import PLAIN_DOUBT, Grounding
+from .parse import PARSED_BOTH, PLAIN_DOUBT, Grounding
 from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL,
                     SOCIAL_COMPANY, SUBJECTS, VAGUE, WH, stem, tokenize)
 
@@ -88,7 +88,8 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         if tasks:
             g = Grounding(**{**g.__dict__, "changes": changes})
     if tasks and lenient:
-        g = Grounding(**{**g.__dict__, "changes": (*g.changes, *_unplaced(g, tasks[0], domain),
+        g = Grounding(**{**g.__dict__, "changes": (*_so_many_of_its_item(g, tasks[0], domain),
+                                                  *_unplaced(g, tasks[0], domain),
                                                   *_just_so_many(g, tasks[0], domain), *_plain(g, tasks[0], domain))})
     if tasks:
         edit = _edit(tasks[0], g.changes, domain, lenient)
@@ -232,6 +233,25 @@ def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
     return all(item in present | left_out for item in g.items)
 
 
+def _so_many_of_its_item(g: Grounding, task_id: str, domain: Domain) -> tuple[dict, ...]:
+    """The message's changes, where a number before a name of both the task and an item ("five <X>" of the
+    task "<verb> the <X>") counts that item when the task uses more than one of it (how many, not how many
+    times the task), else how many times the task."""
+    if PARSED_BOTH not in g.doubts:
+        return g.changes
+    amounts = _task_amounts(domain.tasks[task_id], domain)
+    counted: dict[float, str] = {}
+    for q in g.quantities:
+        said = {stem(w) for w in tokenize(q.get("text") or "")}
+        for item, amount in amounts.items():
+            names = [item.replace("_", " "), *domain.items[item].synonyms] if item in domain.items else []
+            if q["of"] == "task" and q["ref"] == task_id and amount > 1 and \
+                    any({stem(w) for w in tokenize(name)} == said for name in names):
+                counted[float(q["value"])] = item
+    return tuple({"op": "add", "item": counted[c["factor"]], "count": int(c["factor"])}
+                 if c["op"] == "scale" and c["item"] == ALL and c["factor"] in counted else c for c in g.changes)
+
+
 def _just_so_many(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     """ "Fold the laundry, just four things", "only the one bag": a number after "just"/"only" that names no
     item sets how much of the task's main thing it does (what its first counted step acts on or makes)."""
@@ -314,7 +334,8 @@ def _unplaced(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     present = set(_task_amounts(domain.tasks[task_id], domain)) | set(_task_args(domain.tasks[task_id], domain))
     changed = {c.get(key) for c in g.changes for key in ("item", "old", "new")}
     counts = {q["ref"]: q["value"] for q in g.quantities if q["of"] == "item"}
-    explicit = {} if "with" in g.words else {"explicit": True}  # "with X" may mean instead of its own
+    explicit = {} if {"with", "instead"} & set(g.words) else {"explicit": True}  # "with X"/"X instead": maybe
+    # in the place of its own
     return [{"op": "add", "item": item, "count": counts.get(item), **explicit} for item in g.items
             if item in domain.items and item not in present and item not in changed]
 

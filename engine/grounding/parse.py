@@ -304,6 +304,7 @@ def _edit_words(parse: _Parse, mentions: list[TaskMention]) -> None:
 
 
 PLAIN_DOUBT = "'plain' does not say which items to leave out"
+PARSED_BOTH = "a number before a name of both a task and an item"
 PARTICLES = {"up", "out", "off", "down", "over", "away", "back"}  # of a phrasal verb: "pick up", "clean out"
 PRONOUNS = {"it", "them", "that", "this", "those", "these"}
 
@@ -412,7 +413,7 @@ def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
         if target.kind == "task":
             words = tuple(stem(t) for t in parse.toks[target.start:target.end] if t not in GLUE)
             if target is direct and 1 < lab.value <= parse.limit and any(p.content == words for p in lex.item_phrases):
-                parse.doubts.append("a number before a name of both a task and an item")
+                parse.doubts.append(PARSED_BOTH)
             parse.quantities.append({"value": lab.value, "of": "task", "ref": target.value,
                                      "text": " ".join(parse.toks[target.start:target.end])})
             if lab.value != 1:

@@ -37,7 +37,7 @@ class PlanEdit(EngineBehaviour):
         domain = self.runtime.domain
         value = self.read("edit")
         if value is None and "prompt" in self.params:
-            usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
+            usable, why = self.runtime.scorers.model_writes(self.params["prompt"], checked=True)
             if not usable:
                 return self._fail(f"the model is not asked for the edit: {why}")
             try:

@@ -186,7 +186,7 @@ class LLMJson(EngineBehaviour):
         domain = self.runtime.domain
         schema = plan_schema(domain) if self.params["schema"] == "plan" else edit_schema(domain)
         errors = self.read("feedback") or []
-        usable, why = self.runtime.scorers.model_writes(self.params["prompt"])
+        usable, why = self.runtime.scorers.model_writes(self.params["prompt"], checked=True)
         if not usable:
             self.runtime.note(self, skipped=why)
             return Status.FAILURE

@@ -180,6 +180,7 @@ class Attached:
     calibration: Calibration | None
     prompts: PromptSet | None
     warnings: list[str] = field(default_factory=list)
+    elsewhere: list[Calibration] = field(default_factory=list)  # the model's on the other shipped domains
 
     def node(self, prompt: str) -> tuple[NodeFit | None, str]:
         """The fit of a yes/no prompt and its status: calibrated, stale (...) or uncalibrated (...)."""
@@ -201,6 +202,23 @@ class Attached:
         return fit, "calibrated"
 
 
+def calibrated_elsewhere(model: str, domain_path: Path | None) -> list[Calibration]:
+    """The model's calibrations on the shipped domains other than the one at ``domain_path``: what is known of
+    it where this domain has not measured it (unreadable files are skipped)."""
+    from ..config.resources import domains_dir
+
+    here = domain_path.resolve().parent if domain_path else None
+    found = []
+    for folder in sorted(p for p in domains_dir().iterdir() if (p / "domain.yaml").is_file()):
+        path = calibration_path(folder / "domain.yaml", model)
+        if folder.resolve() != here and path.is_file():
+            try:
+                found.append(Calibration.load(path))
+            except ValueError:
+                continue
+    return found
+
+
 def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
            explicit: Calibration | Path | str | None = None) -> Attached:
     """Find and check the calibration for ``model``: an explicit file, or the domain's file for the model."""
@@ -211,7 +229,8 @@ def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
         if path is None or not path.is_file():
             where = f" ({path})" if path else ""
             return Attached(None, prompts, [f"no calibration for model {model.removeprefix('replay:')}{where}: "
-                                            f"every yes/no node uses P(yes) >= 0.5; run `bt-action calibrate`"])
+                                            f"every yes/no node uses P(yes) >= 0.5; run `bt-action calibrate`"],
+                            elsewhere=calibrated_elsewhere(model, domain_path))
         try:
             calibration = Calibration.load(path)
         except ValueError as exc:

@@ -190,10 +190,13 @@ class Scorers:
 
     # -- what the model writes ------------------------------------------------------------------------------------
 
-    def model_writes(self, prompt: str) -> tuple[bool, str]:
+    def model_writes(self, prompt: str, checked: bool = False) -> tuple[bool, str]:
         """Whether what the model writes for this prompt (a text to say, an edit or a plan as JSON) is worth
         asking for: no where its calibration found its texts unusable, or found it carrying signal on fewer
-        than half of its checks; a model never measured is trusted (its text still passes the guard, its
+        than half of its checks; a model this domain never measured is judged by its calibrations on the
+        other shipped domains (its texts are not said where it carried signal on fewer than half of their
+        checks on every one), except for what is ``checked`` (plans and edits, which the checker validates
+        before anyone sees them); a model measured nowhere is trusted (its text still passes the guard, its
         plans the checker). In ``llm`` mode the model is always asked."""
         if self.mode == "llm":
             return True, "the model decides (scorers: llm)"
@@ -206,6 +209,10 @@ class Scorers:
             if informative * 2 < len(calibration.nodes):
                 return False, (f"the model carries signal on only {informative} of its {len(calibration.nodes)} "
                                f"calibrated checks: its text is not trusted either")
+        elsewhere = [c for c in self.calibration.elsewhere if c.nodes] if calibration is None and not checked else []
+        if elsewhere and all(sum(f.informative for f in c.nodes.values()) * 2 < len(c.nodes) for c in elsewhere):
+            return False, (f"not calibrated on this domain, and on {', '.join(c.domain for c in elsewhere)} the "
+                           f"model carries signal on fewer than half of its checks: its text is not trusted")
         return True, "not measured"
 
     # -- KNOWNO ----------------------------------------------------------------------------------
