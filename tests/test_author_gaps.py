@@ -163,3 +163,26 @@ def test_the_planner_scales_counts_and_passes_choices_and_measures_through(tmp_p
     domain = load_domain(garage(tmp_path))
     plan = apply_edit(Edit("full_service", scale={ALL: 2.0}), domain)
     assert plan.steps == ["wash(4)", "rinse(120, 90)", "park(rear)", "hand_over()"]
+
+
+def test_a_measure_said_in_a_request_sets_its_parameter_and_is_no_count(tmp_path):
+    from engine.grounding import decide, ground
+    from engine.grounding.actions import asked_steps
+
+    domain = load_domain(garage(tmp_path))
+    g = ground("Wash it and rinse it at 100 bar.", domain)
+    assert g.quantities[0]["of"] == "measure" and not g.stray and not g.unknown
+    assert asked_steps(g, domain) == [("wash", (2,)), ("rinse", (100, 90))]  # not "100 is more than 4"
+    minutes = asked_steps(ground("Rinse it for two minutes.", domain), domain)
+    assert minutes == [("rinse", (120, 120))]  # minutes in the parameter's seconds
+    assert decide(ground("Rinse at 200 bar.", domain), domain, lenient=True) is None  # no thing asked for "bar"
+
+
+def test_a_request_for_another_action_is_no_pick_of_an_offered_task(tmp_path):
+    from engine.grounding import decide, ground
+
+    domain = load_domain(garage(tmp_path))
+    offered = ["full_service", "quick_park"]
+    assert decide(ground("Please rinse the car for 10 minutes.", domain, offered=offered), domain) is None
+    picked = decide(ground("park it", domain, offered=offered), domain)  # its own verb: a pick
+    assert picked.category == "clear" and picked.task == "quick_park"

@@ -500,6 +500,19 @@ def test_the_offline_default_answers_a_question_about_something_else_without_off
     assert reply.text.startswith("I'm afraid I can't help with that. I can do these: espresso")
 
 
+def test_how_are_you_is_a_greeting_answered_as_one():
+    from engine.grounding.decide import social
+    from engine.runtime.session import Session
+    from engine.semantic.fit import NoLLM, heads_alone
+
+    assert social(ground("Hi Gregory, how are you doing today?", KITCHEN), KITCHEN) == ("greeting", "wellbeing")
+    assert social(ground("How are you? Can I get pancakes?", KITCHEN), KITCHEN) == ()  # a request follows
+    with Session("bt_action_plus", "kitchen", NoLLM(), calibration=heads_alone("kitchen")) as s:
+        reply = s.send("Hey, how are you today?")
+    assert reply.category == "fallback" and not reply.done
+    assert reply.text.startswith("I'm doing well, thank you! What can I do for you?")
+
+
 def test_the_offline_default_answers_what_can_you_do_by_offering_the_tasks():
     from engine.runtime.session import Session
     from engine.semantic.fit import NoLLM, heads_alone

@@ -122,8 +122,8 @@ root:
                   text: >-
                     {% set said = grounding.social %}{% set thanked = 'thanks' in said and 'no' not in said %}{% if
                     thanked %}You're welcome! {% endif %}{% if 'bye' in said %}Goodbye, see you soon!{% else %}{% if
-                    thanked %}Anything else?{% elif
-                    'greeting' in said %}Hello! What can I do for you?{% elif said %}All right. What would you like
+                    thanked %}Anything else?{% elif 'wellbeing' in said %}I'm doing well, thank you! What can I do
+                    for you?{% elif 'greeting' in said %}Hello! What can I do for you?{% elif said %}All right. What would you like
                     instead?{% else %}I'm afraid I can't help with that.{% endif %}{% if "I can do these" not in previous_robot %} I can do these: {% for t in
                     domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{% endfor %}.{% endif %}{% endif %}
                 - {type: await_user, name: wait after small talk}

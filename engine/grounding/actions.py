@@ -38,6 +38,7 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     toks = list(grounding.words)
     stems = [stem(t) for t in toks]
     counts = {q["ref"]: q["value"] for q in grounding.quantities if q["of"] == "item"}
+    measures = {stem(q["ref"]): q["value"] for q in grounding.quantities if q["of"] == "measure"}
     bare = [NUMBERS.get(t, int(t) if t.isdigit() else None) for t in toks if t in NUMBERS or t.isdigit()]
     if len(bare) == 1 and not grounding.quantities and bare[0]:  # "water the plants, there are five of them"
         counts[""] = bare[0]
@@ -53,14 +54,14 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
                 continue
             action = domain.actions[name]
             later = [item for start, item in grounding.places if start > at]
-            step = _bind(action, later, counts, domain, said)
+            step = _bind(action, later, counts, domain, said, measures)
             if step is None:
                 continue
             out += [step] if step not in out else []
             if len([p for p in action.params if p.type == "item"]) == 1:  # "wipe the table and the desk"
                 until = next((k for k in heard if k > at), len(toks))
                 for start, item in grounding.places:
-                    more = _bind(action, [item], counts, domain, said) if at < start < until else None
+                    more = _bind(action, [item], counts, domain, said, measures) if at < start < until else None
                     if more is not None and more not in out:
                         out.append(more)
     return out
@@ -124,9 +125,22 @@ def verbs_of(action: Action) -> set[str]:
     return verbs
 
 
-def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Domain, said: set[str]
-          ) -> PlanStep | None:
-    """A step of ``action`` over the items named after its verb, or None when it does not fit them."""
+IN_UNITS = {("minute", "second"): 60, ("hour", "second"): 3600, ("hour", "minute"): 60, ("min", "second"): 60}
+
+
+def _measured(param, measures: dict[str, float]) -> float | None:
+    """The value the message gives a measure parameter, in its unit ("100 bar"; "two minutes" of seconds)."""
+    unit = stem(param.unit or "")
+    if unit in measures:
+        return measures[unit]
+    return next((value * IN_UNITS[(said, unit)] for said, value in measures.items() if (said, unit) in IN_UNITS),
+                None)
+
+
+def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Domain, said: set[str],
+          measures: dict[str, float] | None = None) -> PlanStep | None:
+    """A step of ``action`` over the items named after its verb, or None when it does not fit them; a
+    measure the message gives in a parameter's unit sets it (the checker holds it to its bounds)."""
     item_params = [p for p in action.params if p.type == "item"]
     if not item_params and not {stem(w) for w in action.name.split("_")} - GLUE <= said:
         return None
@@ -146,6 +160,10 @@ def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Doma
     for param in action.params:
         if param.type == "item":
             args.append(values[param.name])
+        elif param.type == "number" and param.unit:
+            value = _measured(param, measures or {})
+            args.append(_whole(value) if value is not None else
+                        _usual(action, param.name, values, domain) or low(param))
         elif param.type == "number":
             item = next((source[k] for k in source if source[k] in counts), None)
             if item is None and not source and "" in counts and sum(p.type == "number" for p in action.params) == 1:
@@ -155,6 +173,10 @@ def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Doma
         else:
             args.append(param.values[0])
     return action.name, tuple(args)
+
+
+def _whole(value: float) -> int | float:
+    return int(value) if float(value).is_integer() else value
 
 
 def _usual(action: Action, param: str, values: dict[str, str], domain: Domain) -> int | None:

@@ -72,7 +72,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
             return None
         tasks = [g.offered[index]]
     elif g.offered and not tasks:
-        tasks = [t for t in g.offered if t in set(g.partial) | set(g.heads)]
+        tasks = [t for t in g.offered if t in set(g.partial) | set(g.heads) and not _asks_another_action(g, t, domain)]
         if len(tasks) > 1:
             return None if g.changes else Decision("ambiguous", candidates=tuple(tasks))
     if len(tasks) > 1:
@@ -108,13 +108,25 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     return None
 
 
+def _asks_another_action(g: Grounding, task_id: str, domain: Domain) -> bool:
+    """Whether the message says a verb of the domain's actions that the task neither names nor does ("rinse
+    the car" after an offer of "park my car": not a pick of it)."""
+    task = domain.tasks[task_id]
+    own = {stem(w) for w in tokenize(task.title)} | {stem(s.action.split("_")[0]) for s in task.steps}
+    return bool({stem(t) for t in g.words} & {stem(v) for v in lexicon(domain).verbs} - own)
+
+
 def _too_many(value: float, what: str, limit: int, stocked: bool = False) -> str:
     """ "500 kites is more than the 10 I can make at once" (what is asked, in the user's words)."""
     return f"{value:g} {what} is more than the {limit} I {'have' if stocked else 'can make at once'}"
 
 
 def _over_limit(g: Grounding, domain: Domain) -> str | None:
+    """What the message counts beyond the domain's limits or stock, in words (a measure, "100 bar", is no
+    count: its action's own bounds hold it)."""
     for q in g.quantities:
+        if q["of"] == "measure":
+            continue
         what = q.get("text") or str(q["ref"]).replace("_", " ")
         if q["value"] > domain.limits.max_quantity:
             return _too_many(q["value"], what, domain.limits.max_quantity)
@@ -491,22 +503,29 @@ def _asks_for_a_pick(grounding: Grounding) -> bool:
 
 
 def social(grounding: Grounding, domain: Domain) -> tuple[str, ...]:
-    """The kinds of small talk (``thanks``, ``bye``, ``greeting``) of a message that asks for nothing else:
-    grounding found no task, item, change or unknown thing, and every word is social, filler or the robot's
-    name ("Thanks, bye!", "Good morning, Pip!"). Empty when the message says anything more."""
+    """The kinds of small talk (``thanks``, ``bye``, ``greeting``, ``wellbeing``: "how are you?") of a message
+    that asks for nothing else: grounding found no task, item, change or unknown thing, and every word is
+    social, filler or the robot's name ("Thanks, bye!", "Good morning, Pip!"). Empty when the message says
+    anything more."""
     g = grounding
     if g.tasks or g.items or g.changes or g.heads or g.partial or g.quantities:
         return ()  # an unknown thing made of social words only ("have a good day") is still small talk
     said = [t for t in g.words if t not in PUNCT]
     names = lexicon(domain).names
     allowed = FILLER | SOCIAL_COMPANY | set().union(*SOCIAL.values())
+    asking = any(p in " ".join(said) for p in WELLBEING)  # "how are you today?": a greeting
+    if asking:
+        allowed = allowed | {w for p in WELLBEING for w in p.split()} | {"doing", "today"}
     if not said or any(t not in allowed and stem(t) not in names for t in said):
         return ()
-    kinds = tuple(kind for kind, words in SOCIAL.items() if any(t in words for t in said))
+    kinds = tuple(kind for kind, words in SOCIAL.items() if any(t in words for t in said)) + \
+        (("wellbeing",) if asking else ())
     if "have" in said and "day" in said and "bye" not in kinds:  # "have a good day": a goodbye
         kinds = tuple(k for k in (*kinds, "bye") if k != "okay")
     return kinds
 
+
+WELLBEING = ("how are you", "how is it going", "how are things", "how you doing", "how do you do")
 
 # Words that ask for the choices there are, and for a pick among them ("your favourite colour" is small talk)
 CHOICES = {"option", "options", "choice", "choices", "alternative", "alternatives", "menu"}

@@ -10,8 +10,8 @@ from difflib import SequenceMatcher
 
 from ..domain import Domain, Task
 from .words import (
-    FILLER, GLUE, HARD_STOPS, NEGATIONS, NUMBERS, OPS_WORDS, ORDINALS, STRONG, VAGUE, WH, similarity, sound, stem,
-    tokenize)
+    FILLER, GLUE, HARD_STOPS, MEASURE_UNITS, NEGATIONS, NUMBERS, OPS_WORDS, ORDINALS, STRONG, VAGUE, WH, similarity,
+    sound, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -69,6 +69,8 @@ class Lexicon:
             for w, after in zip(p.words, p.words[1:]):
                 self.item_openers.setdefault(w, set()).add(after)
         self.action_nouns = {stem(w) for name in domain.actions for w in name.split("_")[1:]} - self.item_words
+        self.units = MEASURE_UNITS | {stem(p.unit) for a in domain.actions.values() for p in a.params
+                                      if p.unit}  # "100 bar": a measure, not a count
         self.verbs = {name.split("_")[0] for name in domain.actions}
         self.verbs |= {tid.split("_")[0] for tid in domain.tasks} - self.item_words
         texts = [domain.title, domain.persona.role, domain.persona.name, *domain.item_kinds.values(),

@@ -420,7 +420,9 @@ def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
                 parse.changes.append({"op": "scale", "item": ALL, "factor": float(lab.value)})
         else:
             ref = target.value if target.kind == "item" else target.word
-            parse.quantities.append({"value": lab.value, "of": target.kind, "ref": ref,
+            measure = target.kind == "unknown" and stem(target.word) in lex.units  # "100 bar", "ten minutes"
+            target.used = target.used or measure  # the unit is no thing asked for
+            parse.quantities.append({"value": lab.value, "of": "measure" if measure else target.kind, "ref": ref,
                                      "text": " ".join(parse.toks[target.start:target.end])})
 
 
@@ -466,6 +468,8 @@ def _request_frames(parse: _Parse) -> None:
         if lab.kind == "verb" and i and labels[i - 1].word == "to" and any(x.kind == "task" for x in labels[:i]):
             continue  # "a juice to take away": how the named task is wanted, not another thing asked for
         chunks, end = read_slot(labels, first)
+        if chunks and all(x.used or x.kind == "filler" for chunk in chunks for x in chunk):
+            continue  # "rinse at 200 bar": what follows is read already (a measure)
         if chunks and end < len(labels) and labels[end].kind == "task" and labels[end].start == chunks[-1][-1].end:
             continue  # "a vegan latte": a modifier of a task, not a thing asked for
         lab.used = True

@@ -29,6 +29,10 @@ FILLER = {
 # (stemmed) unless the domain names them as an item.
 MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet", "spoon",
             "spoonful", "teaspoon", "tablespoon", "pump", "splash", "dash", "pinch", "handful", "dollop", "knob"}
+# Units a number may measure in rather than count ("100 bar", "ten minutes"); a domain adds its parameters' own.
+MEASURE_UNITS = {"second", "sec", "minute", "min", "hour", "degree", "percent", "bar", "psi", "metre", "meter",
+                 "centimetre", "centimeter", "cm", "mm", "kilogram", "kg", "gram", "litre", "liter", "ml", "watt",
+                 "volt", "celsius", "fahrenheit", "rpm", "mph", "kph"}
 REQUEST_VERBS = {"make", "want", "have", "get", "give", "bring", "fetch", "prepare", "do", "fix", "order", "take",
                  "need", "grab", "fancy"}
 DOING_VERBS = {"make", "bring", "fetch", "prepare", "do", "fix", "get", "grab", "take"}
