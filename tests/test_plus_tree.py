@@ -180,6 +180,12 @@ def test_a_change_of_the_proposal_that_cannot_be_made_runs_nothing_and_says_why(
     assert "3 egg" in three.text and not three.done
 
 
+def test_a_room_the_task_does_not_name_is_asked_about_not_tidied():
+    with offline("household") as s:
+        reply = s.send("Can you tidy the kids' room?")
+    assert not reply.done and reply.text == "Just to be sure: shall I tidy the living room?"
+
+
 def test_a_new_request_in_answer_to_a_proposal_is_taken_as_one():
     with offline() as s:
         s.send("Full English without the tomatoes, please.")

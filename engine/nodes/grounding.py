@@ -303,11 +303,14 @@ def _name_words(task) -> set[str]:
 
 
 def _sounds_like_any(word: str, words: set[str]) -> bool:
-    """A speech-to-text slip of one of ``words`` (a task's names: "stares" for "stairs") or a misspelt filler
-    word; a word that only sounds like a filler ("thingy" like "think") is not noise."""
+    """A speech-to-text slip of one of ``words`` (a task's names: "stares" for "stairs"), a filler word, or a
+    misspelt one of five letters or more; a word that only sounds like a filler ("thingy" like "think") or a
+    short word one letter off one ("kids" and "kind") is not noise."""
     said = stem(word.lower())
     key = sound(said)
     if any(said == w or similarity(said, w) >= 0.8 or (len(said) >= 4 and len(key) >= 3 and key == sound(w))
            for w in words):
         return True
-    return any(similarity(said, w) >= 0.8 for w in FILLER)
+    if word.lower() in FILLER or said in FILLER:
+        return True
+    return len(said) >= 5 and any(similarity(said, w) >= 0.8 for w in FILLER)  # "pleese"; "kids" is no "kind"
