@@ -184,6 +184,11 @@ def test_a_room_the_task_does_not_name_is_asked_about_not_tidied():
     with offline("household") as s:
         reply = s.send("Can you tidy the kids' room?")
     assert not reply.done and reply.text == "Just to be sure: shall I tidy the living room?"
+    for text in ("Make a small portion of the stir fry.",  # "small" is no misspelt "shall"
+                 "Make the full English breakfast for tomorrow morning."):  # not now
+        with offline() as s:
+            asked = s.send(text)
+        assert not asked.done and asked.text.startswith("Just to be sure: would you like the"), text
 
 
 def test_a_new_request_in_answer_to_a_proposal_is_taken_as_one():

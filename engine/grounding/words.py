@@ -90,7 +90,7 @@ SWAP_LINKS = {"for", "with", "to", "by", "into"}
 SUBJECTS = {"you", "we", "i", "it", "there", "the", "a", "an", "any", "this", "that", "they", "he", "she"}
 # Words of conversation around a request (greetings, politeness, time of day, how one feels): never a part of
 # what is asked for, so a request that only adds these to a task's name still names just that task.
-CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "tomorrow", "yesterday", "lunch",
+CHATTER = {"morning", "afternoon", "evening", "night", "tonight", "today", "yesterday", "lunch",
            "dinner", "hello", "hiya", "howdy", "thanks", "thank", "cheers", "ta", "sorry", "excuse", "pardon",
            "por", "favor", "gracias", "merci", "danke", "bitte", "grazie", "prego", "hungry", "starving",
            "famished", "peckish", "thirsty", "tired", "absolutely", "totally", "really", "honestly", "lovely",

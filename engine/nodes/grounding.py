@@ -304,8 +304,9 @@ def _name_words(task) -> set[str]:
 
 def _sounds_like_any(word: str, words: set[str]) -> bool:
     """A speech-to-text slip of one of ``words`` (a task's names: "stares" for "stairs"), a filler word, or a
-    misspelt one of five letters or more; a word that only sounds like a filler ("thingy" like "think") or a
-    short word one letter off one ("kids" and "kind") is not noise."""
+    misspelt one of five letters or more that sounds or starts like it; a word that only sounds like a filler
+    ("thingy" like "think"), a short word one letter off one ("kids" and "kind") or another word one letter
+    off ("small" and "shall") is not noise."""
     said = stem(word.lower())
     key = sound(said)
     if any(said == w or similarity(said, w) >= 0.8 or (len(said) >= 4 and len(key) >= 3 and key == sound(w))
@@ -313,4 +314,5 @@ def _sounds_like_any(word: str, words: set[str]) -> bool:
         return True
     if word.lower() in FILLER or said in FILLER:
         return True
-    return len(said) >= 5 and any(similarity(said, w) >= 0.8 for w in FILLER)  # "pleese"; "kids" is no "kind"
+    return len(said) >= 5 and any(similarity(said, w) >= 0.8 and (sound(w) == key or said[:2] == w[:2])
+                                  for w in FILLER)  # "pleese"; "kids" is no "kind", "small" no "shall"
