@@ -346,8 +346,8 @@ def _unplaced(g: Grounding, task_id: str, domain: Domain) -> list[dict]:
     present = set(_task_amounts(domain.tasks[task_id], domain)) | set(_task_args(domain.tasks[task_id], domain))
     changed = {c.get(key) for c in g.changes for key in ("item", "old", "new")}
     counts = {q["ref"]: q["value"] for q in g.quantities if q["of"] == "item"}
-    explicit = {} if {"with", "instead"} & set(g.words) else {"explicit": True}  # "with X"/"X instead": maybe
-    # in the place of its own
+    # "with X", "X instead": X may go in the place of the task's own of its kind
+    explicit = {} if {"with", "instead"} & set(g.words) else {"explicit": True}
     return [{"op": "add", "item": item, "count": counts.get(item), **explicit} for item in g.items
             if item in domain.items and item not in present and item not in changed]
 
