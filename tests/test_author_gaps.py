@@ -175,7 +175,10 @@ def test_a_measure_said_in_a_request_sets_its_parameter_and_is_no_count(tmp_path
     assert asked_steps(g, domain) == [("wash", (2,)), ("rinse", (100, 90))]  # not "100 is more than 4"
     minutes = asked_steps(ground("Rinse it for two minutes.", domain), domain)
     assert minutes == [("rinse", (120, 120))]  # minutes in the parameter's seconds
-    assert decide(ground("Rinse at 200 bar.", domain), domain, lenient=True) is None  # no thing asked for "bar"
+    beyond = decide(ground("Rinse at 200 bar.", domain), domain)  # no thing asked for "bar": a bound
+    assert beyond.category == "infeasible" and beyond.reason == "200 bar is outside what I can rinse with (20 to 150 bar)"
+    long = decide(ground("Please rinse the car for 10 minutes.", domain), domain)
+    assert long.reason == "600 seconds is outside what I can rinse with (10 to 300 seconds)"
 
 
 def test_a_request_for_another_action_is_no_pick_of_an_offered_task(tmp_path):
@@ -183,6 +186,6 @@ def test_a_request_for_another_action_is_no_pick_of_an_offered_task(tmp_path):
 
     domain = load_domain(garage(tmp_path))
     offered = ["full_service", "quick_park"]
-    assert decide(ground("Please rinse the car for 10 minutes.", domain, offered=offered), domain) is None
+    assert decide(ground("Please rinse the car for two minutes.", domain, offered=offered), domain) is None
     picked = decide(ground("park it", domain, offered=offered), domain)  # its own verb: a pick
     assert picked.category == "clear" and picked.task == "quick_park"

@@ -38,7 +38,7 @@ def asked_steps(grounding: Grounding, domain: Domain) -> list[PlanStep]:
     toks = list(grounding.words)
     stems = [stem(t) for t in toks]
     counts = {q["ref"]: q["value"] for q in grounding.quantities if q["of"] == "item"}
-    measures = {stem(q["ref"]): q["value"] for q in grounding.quantities if q["of"] == "measure"}
+    measures = said_measures(grounding)
     bare = [NUMBERS.get(t, int(t) if t.isdigit() else None) for t in toks if t in NUMBERS or t.isdigit()]
     if len(bare) == 1 and not grounding.quantities and bare[0]:  # "water the plants, there are five of them"
         counts[""] = bare[0]
@@ -128,7 +128,12 @@ def verbs_of(action: Action) -> set[str]:
 IN_UNITS = {("minute", "second"): 60, ("hour", "second"): 3600, ("hour", "minute"): 60, ("min", "second"): 60}
 
 
-def _measured(param, measures: dict[str, float]) -> float | None:
+def said_measures(grounding: Grounding) -> dict[str, float]:
+    """The measures a message gives, by the stem of their unit ("100 bar": {"bar": 100})."""
+    return {stem(q["ref"]): q["value"] for q in grounding.quantities if q["of"] == "measure"}
+
+
+def measured(param, measures: dict[str, float]) -> float | None:
     """The value the message gives a measure parameter, in its unit ("100 bar"; "two minutes" of seconds)."""
     unit = stem(param.unit or "")
     if unit in measures:
@@ -161,7 +166,7 @@ def _bind(action: Action, named: list[str], counts: dict[str, int], domain: Doma
         if param.type == "item":
             args.append(values[param.name])
         elif param.type == "number" and param.unit:
-            value = _measured(param, measures or {})
+            value = measured(param, measures or {})
             args.append(_whole(value) if value is not None else
                         _usual(action, param.name, values, domain) or low(param))
         elif param.type == "number":
