@@ -11,7 +11,7 @@ from ..domain import Action, Arg, Domain, Task, resolve_item_ref
 from ..domain.edit import ALL, Edit
 from ..domain.params import placing
 from ..domain.simulation import item_limit
-from .actions import measured, said_measures
+from .actions import asked_steps, said_measures
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PARSED_BOTH, PLAIN_DOUBT, Grounding
 from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL,
@@ -144,14 +144,12 @@ def _over_limit(g: Grounding, domain: Domain) -> str | None:
 def _measure_beyond_bounds(g: Grounding, domain: Domain) -> str | None:
     """A measure the message gives an action it names beyond that parameter's bounds ("rinse it at 200 bar"
     of pressures up to 150 bar), in words."""
-    measures, said = said_measures(g), {stem(t) for t in g.words}
-    for name, action in domain.actions.items():
-        if stem(name.split("_")[0]) not in said:
-            continue
-        for param in action.params:
-            value = measured(param, measures) if param.unit else None
-            if value is not None and param.min is not None and param.max is not None and \
-                    not param.min <= value <= param.max:
+    if not said_measures(g):
+        return None
+    for name, args in asked_steps(g, domain):  # the steps asked for, with the measures said set in them
+        for param, value in zip(domain.actions[name].params, args):
+            if param.unit and param.min is not None and param.max is not None and \
+                    isinstance(value, int | float) and not param.min <= value <= param.max:
                 return (f"{value:g} {param.unit} is outside what I can {name.replace('_', ' ')} with "
                         f"({param.min:g} to {param.max:g} {param.unit})")
     return None

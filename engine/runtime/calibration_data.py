@@ -11,6 +11,7 @@ import hashlib
 import json
 import math
 from dataclasses import asdict, dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -180,7 +181,14 @@ class Attached:
     calibration: Calibration | None
     prompts: PromptSet | None
     warnings: list[str] = field(default_factory=list)
-    elsewhere: list[Calibration] = field(default_factory=list)  # the model's on the other shipped domains
+    model: str = ""  # whose calibration was looked for, and for which domain (``elsewhere``)
+    domain_path: Path | None = None
+
+    @cached_property
+    def elsewhere(self) -> list[Calibration]:
+        """The model's calibrations on the other shipped domains, read the first time they are needed (only
+        where this domain has none of its own)."""
+        return calibrated_elsewhere(self.model, self.domain_path) if self.calibration is None and self.model else []
 
     def node(self, prompt: str) -> tuple[NodeFit | None, str]:
         """The fit of a yes/no prompt and its status: calibrated, stale (...) or uncalibrated (...)."""
@@ -230,7 +238,7 @@ def attach(domain_path: Path | None, model: str, prompts: PromptSet | None,
             where = f" ({path})" if path else ""
             return Attached(None, prompts, [f"no calibration for model {model.removeprefix('replay:')}{where}: "
                                             f"every yes/no node uses P(yes) >= 0.5; run `bt-action calibrate`"],
-                            elsewhere=calibrated_elsewhere(model, domain_path))
+                            model=model, domain_path=domain_path)
         try:
             calibration = Calibration.load(path)
         except ValueError as exc:

@@ -204,13 +204,12 @@ class Scorers:
         fit = calibration.texts.get(prompt) if calibration else None
         if fit is not None:
             return fit.usable, f"calibration: {fit.passed}/{fit.n} of the model's texts usable"
-        if calibration is not None and calibration.nodes:
+        if calibration is not None and calibration.nodes and _weak(calibration):
             informative = sum(f.informative for f in calibration.nodes.values())
-            if informative * 2 < len(calibration.nodes):
-                return False, (f"the model carries signal on only {informative} of its {len(calibration.nodes)} "
-                               f"calibrated checks: its text is not trusted either")
+            return False, (f"the model carries signal on only {informative} of its {len(calibration.nodes)} "
+                           f"calibrated checks: its text is not trusted either")
         elsewhere = [c for c in self.calibration.elsewhere if c.nodes] if calibration is None and not checked else []
-        if elsewhere and all(sum(f.informative for f in c.nodes.values()) * 2 < len(c.nodes) for c in elsewhere):
+        if elsewhere and all(_weak(c) for c in elsewhere):
             return False, (f"not calibrated on this domain, and on {', '.join(c.domain for c in elsewhere)} the "
                            f"model carries signal on fewer than half of its checks: its text is not trusted")
         return True, "not measured"
@@ -278,3 +277,8 @@ def _llm_beats(fit: Any, head: Any) -> bool:
         return False
     higher = (fit.auc or 0) > (head.auc or 0)
     return (fit.informative and (not head.informative or higher)) or (not head.informative and higher)
+
+
+def _weak(calibration) -> bool:
+    """Whether a model's calibration found signal on fewer than half of its checks."""
+    return sum(f.informative for f in calibration.nodes.values()) * 2 < len(calibration.nodes)
