@@ -105,6 +105,12 @@ MODIFICATIONS = [
     # measure words count the item in its own units; an item named twice ("rashers of bacon") is one item
     ("the pancakes with 2 slices of bacon", ("modification", PAN, {"add": ["bacon"], "set": {"bacon": 2}})),
     ("bacon and egg sandwich with three more rashers of bacon", ("modification", BAE, {"set": {"bacon": 5}})),
+    # counts: "a couple of", "a pair of", "a dozen" are numbers; a count before a unit ("slices", "cups",
+    # "rounds"...) and "of" counts the item after "of"
+    ("pancakes with a couple of eggs", ("modification", PAN, {"add": ["egg"], "set": {"egg": 2}})),
+    ("pancakes with a pair of eggs", ("modification", PAN, {"add": ["egg"], "set": {"egg": 2}})),
+    ("a full english with two slices of bacon", ("modification", FEB, {"set": {"bacon": 2}})),
+    ("a full english with a couple of rashers of bacon", ("modification", FEB, {"set": {"bacon": 2}})),
     ("huevos rancheros but leave off the cheese", None),  # the dish has no cheese: nothing to leave off
     ("the full english, leave off the beans", ("modification", FEB, {"remove": ["beans"]})),
 ]
@@ -114,7 +120,7 @@ INFEASIBLE = [
     ("bacon and egg sandwich with vegan cheese please", ("infeasible", "I don't have vegan cheese")),
     ("pancakes with chocolate chips, please", ("infeasible", "I don't have chocolate chips")),
     ("can I get the quesadilla with chicken in it?", ("infeasible", "I don't have chicken")),
-    ("a pizza", ("infeasible", "I don't know how to make a pizza")),
+    ("a pizza", ("infeasible", "I don't have a pizza")),  # no verb said: "I don't have", never "how to a pizza"
     ("can you make me a pizza?", ("infeasible", "I don't know how to make a pizza")),
     ("I want a chicken curry", ("infeasible", "chicken curry")),
     ("could you make some sushi", ("infeasible", "sushi")),
@@ -183,6 +189,10 @@ ABSTAIN = [
     ("This place is a real mess.", None),
     # a number of an unknown measure of an item
     ("pancakes with two drizzles of syrup", None),
+    # "a few", "several": no number said, so how many is the follow-up's (never a guess, never a thing lacking)
+    ("a few slices of bacon", None), ("pancakes with a few berries", None), ("several pancakes", None),
+    # a fraction of a count: the item is named, how much is no count the catalogue says (never half the task)
+    ("half a cup of rice", None), ("stir fry with half a cup of rice", None), ("one and a half pancakes", None),
 ]
 # A measure of an item names the item ("a drop of", "a drizzle of"): here one the task already has.
 MEASURES = [("pancakes with a drizzle of syrup", ("clear", PAN)),
@@ -287,7 +297,8 @@ JUICE_CASES = [
     ("carrot and ginger juice with ice", None),  # ice instead of the ginger (one extra slot), or as well?
     ("carrot and ginger juice plus ice", ("modification", "carrot_and_ginger_juice", {"add": ["ice"]})),
     ("the press is a real mess", None),
-    ("a sandwich", ("infeasible", "I don't know how to make a sandwich")),
+    ("a sandwich", ("infeasible", "I don't have a sandwich")),
+    ("make me a sandwich", ("infeasible", "I don't know how to make a sandwich")),
     ("bacon and accent", None),
     ("a juice", ("ambiguous", ["orange_juice", "apple_juice", "carrot_and_ginger_juice"])),
     ("orange juice or apple juice", ("ambiguous", ["orange_juice", "apple_juice"])),

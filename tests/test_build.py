@@ -15,10 +15,12 @@ def test_bt_action_tree_has_the_papers_decision_structure(registry):
     built = load_and_build("trees/bt_action.yaml", registry)
     root = built.root
     assert isinstance(root, py_trees.composites.Selector)
-    assert _names(root) == ["answer to proposal", "ambiguous", "clear", "new plan", "fallback"]
-    ambiguous = root.children[1]
+    # the paper's five branches, after the answer to a question about a task's parameter (none in the paper)
+    assert _names(root) == ["answer to parameter question", "answer to proposal", "ambiguous", "clear", "new plan",
+                            "fallback"]
+    ambiguous = root.children[2]
     assert [type(c).__name__ for c in ambiguous.children] == ["LLMCheck", "LLMText", "Say", "AwaitUser"]
-    clear = root.children[2]
+    clear = root.children[3]
     mapping = clear.children[1]  # the map_known_task subtree, expanded
     assert mapping.name == "known task mapping"
     one_candidate = mapping.children[0]

@@ -341,7 +341,7 @@ def test_available_and_resolve(tmp_path):
         resolve_domain("kichen")
     assert "unknown domain 'kichen'" in str(info.value)
     assert "did you mean 'kitchen'?" in str(info.value)
-    assert "known domains: barista, household, kitchen;" in str(info.value)
+    assert "known domains: barista, hotel, household, kitchen;" in str(info.value)
     with pytest.raises(ConfigErrors, match="folder has no domain.yaml"):
         resolve_domain(tmp_path)
 

@@ -20,7 +20,7 @@ from engine.llm.base import Raw
 from engine.llm.scripted import ScriptedLLM
 from engine.runtime.session import Session
 
-DOMAINS = ["kitchen", "barista", "household"]
+DOMAINS = ["kitchen", "barista", "household", "hotel"]
 TREES = ["bt_action", "bt_action_plus", "baseline"]
 
 
@@ -41,14 +41,17 @@ def letter_of(title):
 def test_persona_catalogue_and_limits_reach_every_prompt(name, tree):
     domain = load_domain(name)
     llm = ScriptedLLM({}, default="no")
-    Session(tree, domain, llm).send("hmm, what would you suggest")
+    session = Session(tree, domain, llm)
+    session.send("hmm, what would you suggest")
     assert llm.seen, "the turn asked the model something"
     system = llm.seen[0][1][0]["content"]
     assert domain.persona.name in system and str(domain.limits.max_quantity) in system
-    for task in domain.tasks.values():
-        assert task.title in system
-    for action in domain.actions.values():
-        assert action.name in system
+    shown = session.runtime.retrieved().tasks  # a large catalogue is cut to the message's shortlist
+    assert len(shown) == len(domain.tasks) or len(shown) <= 25
+    for task in shown:
+        assert domain.tasks[task].title in system
+    for action in {step.action for task in shown for step in domain.tasks[task].steps}:
+        assert action + "(" in system
     others = {load_domain(n).persona.name for n in DOMAINS if n != name}
     assert not any(other in system for other in others), "nothing of another domain leaks in"
 

@@ -187,5 +187,5 @@ def test_a_name_or_a_path(tmp_path, monkeypatch):
     assert resolve_domain("tea") == tea
     with pytest.raises(ConfigErrors) as info:
         resolve_domain("tee")
-    assert "did you mean 'tea'?" in str(info.value) and "known domains: barista, household, kitchen, tea;" \
+    assert "did you mean 'tea'?" in str(info.value) and "known domains: barista, hotel, household, kitchen, tea;" \
         in str(info.value)

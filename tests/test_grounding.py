@@ -906,3 +906,119 @@ def test_a_clause_that_says_when_and_the_tasks_own_place_are_no_words_left_over(
     assert not g.stray and decide(g, household).task == "tidy_the_living_room"
     kept = ground("Tidy the living room before you vacuum the hallway", household)
     assert decide(kept, household) is None or decide(kept, household).category != "clear"  # a verb: more asked
+
+
+# --------------------------------------------------------------------------------------------------
+# Counts and measures, and declines that are sentences (issue 24, item 5)
+
+# A catalogue whose tasks are named like their items ("bacon" is a task and an item), as generated catalogues
+# are: a count before a unit ("two slices of") counts the item after "of", never the task so many times.
+GRILL = """\
+domain: grill
+title: Grill
+persona: {name: Gil, role: a robot at a grill, greeting: "Hi, I am Gil."}
+limits: {max_quantity: 6, max_steps: 10}
+plans: {end_with: [serve]}
+item_kinds: {meat: meat to grill, bread: bread, dish: made by an action}
+items:
+  bacon: {kind: meat, description: Streaky bacon., stock: 8}
+  sausage: {kind: meat, description: A pork sausage., synonyms: [sausages], stock: 8}
+  bread: {kind: bread, description: A slice of bread., stock: 8}
+  plate: {kind: dish, description: What is served.}
+actions:
+  grill:
+    description: Grill meat or bread.
+    params: [{name: food, type: item, kinds: [meat, bread]}, {name: count, type: number, min: 1, max: 4}]
+    consumes: {$food: $count}
+    produces: {plate: 1}
+  serve:
+    description: Hand the plate over.
+tasks:
+  %s
+"""
+# (id, title, steps): synthetic titles of the kinds generated catalogues make
+GRILL_TASKS = [("bacon", "bacon", ["grill(bacon, 1)", "serve()"]),
+               ("grilled_sausage", "grilled sausage", ["grill(sausage, 1)", "serve()"]),
+               ("hot_toast", "hot toast", ["grill(bread, 2)", "serve()"]),
+               ("griddled_sausage_sandwich", "griddled sausage sandwich",
+                ["grill(bread, 2)", "grill(sausage, 1)", "serve()"])]
+
+
+@pytest.fixture(scope="module")
+def grill(tmp_path_factory):
+    tasks = "\n  ".join(f"{tid}:\n    title: {title}\n    description: Grills it.\n    steps: {steps}"
+                        for tid, title, steps in GRILL_TASKS).replace("'", '"')
+    path = tmp_path_factory.mktemp("grill") / "domain.yaml"
+    path.write_text(GRILL % tasks)
+    return load_domain(path)
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the count is of the item after "of" (before: "make the bacon twice")
+    ("Two slices of bacon", ("modification", "bacon", {"set": {"bacon": 2}})),
+    ("three rashers of bacon please", ("modification", "bacon", {"set": {"bacon": 3}})),
+    ("a couple of slices of bacon", ("modification", "bacon", {"set": {"bacon": 2}})),
+    # a number before the task's own name, no unit: still how many times (or a doubt), as before
+    ("two grilled sausages", ("modification", "grilled_sausage", {"scale": {"*": 2.0}})),
+    # "a few": no number, so no guess
+    ("a few slices of bacon", None),
+    # a fraction: the item is named, the amount is no count
+    ("half a bowl of bacon", None), ("one and a half grilled sausages", None),
+])
+def test_counts_in_units_count_the_item(grill, text, expected):
+    decision = decide(ground(text, grill), grill)
+    assert check(decision, expected), decision
+
+
+def test_a_count_word_reads_as_its_number():
+    for text, value in (("a couple of eggs", 2), ("a pair of eggs", 2), ("a dozen eggs", 12), ("two eggs", 2)):
+        g = ground(text, KITCHEN)
+        assert g.quantities[0]["value"] == value and g.quantities[0]["ref"] == "egg", text
+    for text in ("a few eggs", "several eggs"):  # no number: never a count, never a thing asked for
+        g = ground(text, KITCHEN)
+        assert not g.quantities and not g.unknown and decide(g, KITCHEN) is None, text
+
+
+def test_a_fraction_names_the_item_and_is_no_scaling():
+    g = ground("a latte with half a cup of oat milk", BARISTA)
+    assert {"op": "add", "item": "oat_milk", "count": None} in g.changes
+    assert not any(c["op"] == "scale" for c in g.changes) and decide(g, BARISTA) is None
+    assert decide(g, BARISTA, lenient=True).edit.swap == (("whole_milk", "oat_milk"),)
+    assert ground("stir fry with half the rice", KITCHEN).changes == (
+        {"op": "scale", "item": "rice", "factor": 0.5, "text": "rice"},)  # "half the X" still halves it
+    counted = decide(ground("a latte with two shots of vanilla", BARISTA), BARISTA)
+    assert counted.edit.set == {"vanilla_syrup": 2}  # a unit not in the item's name: two of the item
+
+
+BARISTA = load_domain("barista")
+DECLINE = re.compile(r"^I don't (know how to [a-z]+( [a-z]+)? (?!(a|an|the|some|my)\b)\S|have \S)")
+
+
+@pytest.mark.parametrize("domain", ["kitchen", "barista", "household", "grill"])
+@pytest.mark.parametrize("frame, verb", [("{} please", None), ("Hi, {}, please.", None), ("{}", None),
+                                         ("make me {}", "make"), ("Could you make me {}?", "make"),
+                                         ("I'd like {}.", "make"), ("bake me {}", "bake"),
+                                         ("can you polish {}?", "polish")])
+@pytest.mark.parametrize("thing", ["a dessert topping", "a slice of lemon cake", "the garden shed",
+                                   "some frozen yoghurt", "a quokka"])
+def test_a_decline_is_a_sentence_with_its_verb(domain, frame, verb, thing, grill):
+    d = grill if domain == "grill" else load_domain(domain)
+    decision = decide(ground(frame.format(thing), d), d)
+    if decision is None or decision.category != "infeasible" or "I don't" not in decision.reason:
+        return  # not declined by grounding (unsure: a lone word, a question...)
+    assert DECLINE.match(decision.reason), decision.reason
+    if verb is None:
+        assert decision.reason.startswith("I don't have "), decision.reason
+    else:
+        assert decision.reason.startswith(f"I don't know how to {verb} "), decision.reason
+
+
+def test_declines_on_the_shipped_domains_keep_the_verb_said():
+    kitchen = KITCHEN
+    assert decide(ground("A smoked salmon bagel, please.", kitchen), kitchen).reason == \
+        "I don't have a smoked salmon bagel"  # no verb said
+    assert decide(ground("Can you make me a pepperoni pizza?", kitchen), kitchen).reason == \
+        "I don't know how to make a pepperoni pizza"
+    assert decide(ground("I'd like a pepperoni pizza", kitchen), kitchen).reason == \
+        "I don't know how to make a pepperoni pizza"  # a wish orders it: made
+    assert decide(ground("Pancakes with goat cheese", kitchen), kitchen).reason == "I don't have goat cheese"

@@ -77,7 +77,7 @@ def test_fitting_is_deterministic_and_reproduces_the_shipped_heads():
     assert set(first.nodes) == set(shipped.nodes) and first.knowno.keys() == shipped.knowno.keys()
     for name, node in first.nodes.items():
         assert np.array_equal(node.head.coef, second.nodes[name].head.coef)
-        assert node.threshold == shipped.nodes[name].threshold
+        assert node.threshold == pytest.approx(shipped.nodes[name].threshold, abs=1e-5)  # stored rounded
         assert np.allclose(node.head.coef, shipped.nodes[name].head.coef, atol=1e-4)
 
 

@@ -10,6 +10,8 @@
 #  - a proposed plan waits on the blackboard (`plan`); the user's answer is judged by an LLM yes/no check
 #    on the next turn, not by keywords or a sentiment model;
 #  - the feasibility check writes its reason in the same call, so the decline path costs no extra call.
+#  - a known task with parameters is bound from the request before it runs (`fill_parameters`), and one
+#    left open is asked about; the answer comes back through the first branch (the paper's tasks have none).
 tree: bt_action
 description: The paper's BT-ACTION tree (Ambiguous, Clear, Modification, Infeasible, Fallback).
 prompts: prompts/bt_action.yaml
@@ -21,6 +23,11 @@ root:
   type: selector
   name: understand instruction
   children:
+    - type: sequence
+      name: answer to parameter question
+      children:  # the answer to "Which X: ...?" runs the task with it; anything else is a new request
+        - {type: fill_parameters, name: answer gives the value, answering: true}
+        - {type: execute, name: execute task with the answer, bound: task_params, category: clear}
     - type: sequence
       name: answer to proposal
       children:
@@ -121,7 +128,8 @@ subtrees:
                 name: as is
                 children:
                   - {type: llm_check, name: mapping holds, prompt: mapping, yes_means: clear, no_means: modification}
-                  - {type: execute, name: execute known task, task: task, category: clear}
+                  - {type: fill_parameters, name: read the task's parameters, task: task}
+                  - {type: execute, name: execute known task, task: task, bound: task_params, category: clear}
               - {type: subtree, name: known but modified, ref: modification}
       - {type: subtree, name: ask which task, ref: offer_candidates}
 

@@ -28,6 +28,11 @@ root:
   name: understand instruction
   children:
     - type: sequence
+      name: answer to parameter question
+      children:  # the answer to "Which X: ...?" runs the task with it; anything else is a new request
+        - {type: fill_parameters, name: answer gives the value, answering: true}
+        - {type: execute, name: execute task with the answer, bound: task_params, category: clear}
+    - type: sequence
       name: answer to proposal
       children:
         - {type: key_exists, name: plan proposed, key: plan}
@@ -92,7 +97,8 @@ root:
               name: grounded clear
               children:
                 - {type: catalogue_guard, name: names a known task, decides: clear, task: task}
-                - {type: execute, name: execute grounded task, task: task, category: clear}
+                - {type: fill_parameters, name: read the grounded task's parameters, task: task}
+                - {type: execute, name: execute grounded task, task: task, bound: task_params, category: clear}
             - type: sequence
               name: grounded modification
               children:
@@ -124,8 +130,7 @@ root:
                     thanked %}You're welcome! {% endif %}{% if 'bye' in said %}Goodbye, see you soon!{% else %}{% if
                     thanked %}Anything else?{% elif 'wellbeing' in said %}I'm doing well, thank you! What can I do
                     for you?{% elif 'greeting' in said %}Hello! What can I do for you?{% elif said %}All right. What would you like
-                    instead?{% else %}I'm afraid I can't help with that.{% endif %}{% if "I can do these" not in previous_robot %} I can do these: {% for t in
-                    domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{% endfor %}.{% endif %}{% endif %}
+                    instead?{% else %}I'm afraid I can't help with that.{% endif %}{% if "I can do these" not in previous_robot %} I can do these: {{ domain.listing }}.{% endif %}{% endif %}
                 - {type: await_user, name: wait after small talk}
             - type: sequence
               name: asks what there is
@@ -135,8 +140,7 @@ root:
                   name: offer every task
                   category: ambiguous
                   text: >-
-                    I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif
-                    %}{% endfor %}. I can also change one of them for you. Which one would you like?
+                    I can do these: {{ domain.listing }}. I can also change one of them for you. Which one would you like?
                 - {type: await_user, name: wait after offering}
             - type: sequence
               name: grounded actions
@@ -207,8 +211,7 @@ subtrees:
                 output: reply
                 fallback: >-
                   I'm sorry, but I can't do that. {{ decline_reason or "It is not something I can do here." }}
-                  I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
-                  endfor %}.
+                  I can do these: {{ domain.listing }}.
               - {type: say, name: say out of scope, text: "{{ reply }}", category: infeasible}
               - {type: await_user, name: wait after out of scope}
           - type: sequence
@@ -219,8 +222,7 @@ subtrees:
                 name: offer tasks to pick from
                 category: ambiguous
                 text: >-
-                  I can do these: {% for t in domain.tasks %}{{ t.title }}{% if not loop.last %}, {% endif %}{%
-                  endfor %}. Which one would you like?
+                  I can do these: {{ domain.listing }}. Which one would you like?
               - {type: await_user, name: wait after offering a pick}
           - type: sequence
             name: names a task after all
@@ -244,8 +246,7 @@ subtrees:
         name: say what can be done
         category: fallback
         text: >-
-          I'm not sure what you would like. I can do these: {% for t in domain.tasks %}{{ t.title
-          }}{% if not loop.last %}, {% endif %}{% endfor %}. I can also change one of them for you.
+          I'm not sure what you would like. I can do these: {{ domain.listing }}. I can also change one of them for you.
           What would you like?
       - {type: await_user, name: wait after asking}
 
@@ -272,7 +273,9 @@ subtrees:
                         name: every word placed
                         children:
                           - {type: grounding_accounts, name: grounding accounts for the request}
-                          - {type: execute, name: execute known task, task: task, category: clear}
+                          - {type: fill_parameters, name: read the task's parameters, task: task}
+                          - {type: execute, name: execute known task, task: task, bound: task_params,
+                             category: clear}
                       - type: sequence
                         name: a change after all
                         children:
@@ -392,8 +395,7 @@ subtrees:
           factor == 2 else "half" if factor == 0.5 else "%g" | format(factor) ~ " times" }} {{ "everything" if item == "*" else
           item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.set is defined %}{% for item, n in
           edit.set.items() %}, {{ n }} {{ item | replace("_", " ") }}{% endfor %}{% endif %}{% if edit.then is
-          defined %}{% for t in edit.then %}, and then the {{ (domain.tasks | selectattr("id", "equalto", t) |
-          first).title }}{% endfor %}{% endif %}.
+          defined %}{% for t in edit.then %}, and then the {{ domain.titles[t] }}{% endfor %}{% endif %}.
           Shall I go ahead?
       - {type: await_user, name: wait for grounded confirmation}
 

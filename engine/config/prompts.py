@@ -8,7 +8,7 @@ several checks of one turn.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, lru_cache
 from typing import Any
 
 import jinja2
@@ -86,10 +86,16 @@ def variables(source: str) -> frozenset[str]:
     return frozenset(meta.find_undeclared_variables(tree))
 
 
+@lru_cache(maxsize=1024)
+def compiled(source: str) -> Any:
+    """A template compiled once in the sandbox (a tree's templates render on every turn)."""
+    return environment().from_string(source)
+
+
 def render(source: str, context: dict[str, Any]) -> str:
     """Render a template in the sandbox; ``TemplateRefused`` when it reaches for what the sandbox forbids."""
     try:
-        return environment().from_string(source).render(**context).strip()
+        return compiled(source).render(**context).strip()
     except (SecurityError, OverflowError) as exc:  # OverflowError: a range over the sandbox's limit
         raise TemplateRefused(f"template refused by the sandbox: {exc}") from None
 

@@ -4,6 +4,7 @@ arguments, and what is wrong with one call."""
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from typing import NamedTuple
 
 NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -16,6 +17,21 @@ Arg = int | float | str
 
 
 def parse_call(text: str) -> tuple[str, list[Arg]]:
+    """Parse one call such as ``put_on(cup_of_x, 1)`` into ``(name, args)`` (see :func:`_parse`; a domain's
+    steps are parsed by several checks, so parses are cached, and each caller gets its own list)."""
+    if not isinstance(text, str):
+        raise ValueError(f"expected a call written as text, got {text!r}")
+    name, args = _parsed(text)
+    return name, list(args)
+
+
+@lru_cache(maxsize=65536)
+def _parsed(text: str) -> tuple[str, tuple[Arg, ...]]:
+    name, args = _parse(text)
+    return name, tuple(args)
+
+
+def _parse(text: str) -> tuple[str, list[Arg]]:
     """Parse one call such as ``put_on(cup_of_x, 1)`` into ``(name, args)``.
 
     Arguments are whole numbers (-> ``int``), decimal numbers (-> ``float``, so that a checker can say

@@ -10,10 +10,11 @@ from typing import Any
 
 from ..config.schema import validate
 from ..config.source import Document, pointer_join
-from ..errors import ConfigError, did_you_mean
+from ..errors import ConfigError, brief, did_you_mean
 from .calls import PLACEHOLDER, Arg, parse_call
-from .model import (Action, Item, Limits, Param, allowed_items, build_action, build_item, build_param, check_call,
-                    limits_of, mapping, name_key, or_list, resolve_item_ref, strings)
+from .model import (Action, Item, Limits, Param, allowed_items, build_action, build_item, build_param,
+                    build_task_param, check_call, close_hint, limits_of, mapping, name_key, or_list, param_values,
+                    resolve_item_ref, step_refs, strings, substitute)
 
 
 def check_domain(doc: Document) -> list[ConfigError]:
@@ -68,7 +69,7 @@ def check_domain(doc: Document) -> list[ConfigError]:
     known_use_up = tuple(kind for kind in strings(use_up) if kind in kinds)
     simulate = Simulation(usable_actions, usable_items, known_use_up, unsound)
     errors += _check_tasks(doc, mapping(data.get("tasks")), usable_actions, usable_items, limits,
-                           end_with, simulate)
+                           end_with, simulate, kinds)
     return errors
 
 
@@ -284,9 +285,10 @@ def _check_effect(doc: Document, where: str, key: str, quantity: Any, params: di
 
 def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
                  items: dict[str, Item], limits: Limits, end_with: list[str],
-                 simulate: Simulation) -> list[ConfigError]:
+                 simulate: Simulation, kinds: Mapping[str, str] | None = None) -> list[ConfigError]:
     errors = []
     owners: dict[str, str] = {}
+    budget = MAX_FILE_BINDINGS
     for task_id, raw in tasks.items():
         title = mapping(raw).get("title")
         if isinstance(title, str):
@@ -301,6 +303,8 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
         base = pointer_join("/tasks", task_id)
         errors += _claim_words(doc, f"{base}/aliases", raw.get("aliases"), task_id, owners,
                                "alias {word!r} is already used by task {owner!r}", "an alias may name only one task")
+        params, sound, found = _task_params(doc, base, raw.get("params"), items, kinds or {}, limits)
+        errors += found
         steps = raw.get("steps")
         if not isinstance(steps, list):
             continue
@@ -312,24 +316,158 @@ def _check_tasks(doc: Document, tasks: dict, actions: dict[str, Action | None],
             errors.append(doc.error(f"{base}/steps",
                                     f"task {task_id!r} has {len(steps)} steps; limits.max_steps is "
                                     f"{limits.max_steps}", "shorten it or raise limits.max_steps"))
-        last = None
-        clean = True
+        used: set[str] = set()
         for index, text in enumerate(steps):
-            if not isinstance(text, str):
-                clean = False
-                continue
-            name, _, problems = check_call(text, actions, items)
-            last = name
-            clean = clean and not problems and name is not None and actions.get(name) is not None
-            for problem in problems:
-                errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
-        if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:
-            errors.append(doc.error(f"{base}/steps/{len(steps) - 1}",
-                                    f"a task must end with {or_list(end_with)}, not {last!r}",
-                                    "add a final step calling " + or_list(end_with)))
-        if clean:
-            errors += simulate.errors(doc, base, steps)
+            for ref in step_refs(text) if isinstance(text, str) else []:
+                used.add(ref)
+                if ref not in params:
+                    sound = False
+                    errors.append(doc.error(f"{base}/steps/{index}", f"unknown parameter '${ref}'",
+                                            did_you_mean(f"${ref}", [f"${p}" for p in params]) if params else
+                                            "declare it under the task's `params:`"))
+        for index, name in enumerate(params):
+            if name not in used:
+                errors.append(doc.error(f"{base}/params/{index}/name", f"parameter {name!r} is not used by any step",
+                                        f"write ${name} in a step, or remove the parameter", severity="warning"))
+        if not sound:
+            continue
+        seen: set[tuple[str, str]] = set()
+        fallback = _fallbacks(params, items)
+        bindings = _bindings(params, items)
+        bindings, budget = bindings[:max(1, budget)], budget - len(bindings)  # a file's checks stay bounded
+        for values in bindings:
+            texts = [substitute(t, values) if isinstance(t, str) else t for t in steps]
+            changed = [f"{k} is {v}" for k, v in values.items() if v != fallback[k]]
+            when = " (when " + ", ".join(changed) + ")" if changed else ""
+            for error in _check_steps(doc, base, texts, actions, items, end_with, simulate):
+                if (error.pointer, error.message) not in seen:
+                    seen.add((error.pointer, error.message))
+                    errors.append(replace(error, message=error.message + when) if when else error)
+    return errors + _similar_tasks(doc, tasks)
+
+
+def _check_steps(doc: Document, base: str, steps: list, actions: dict[str, Action | None],
+                 items: dict[str, Item], end_with: list[str], simulate: Simulation) -> list[ConfigError]:
+    """The errors of one task's concrete steps: each call, how the task ends, and the simulated flow."""
+    errors = []
+    last = None
+    clean = True
+    for index, text in enumerate(steps):
+        if not isinstance(text, str):
+            clean = False
+            continue
+        name, _, problems = check_call(text, actions, items)
+        last = name
+        clean = clean and not problems and name is not None and actions.get(name) is not None
+        for problem in problems:
+            errors.append(doc.error(f"{base}/steps/{index}", problem.message, problem.hint))
+    if end_with and isinstance(steps[-1], str) and last in actions and last not in end_with:
+        errors.append(doc.error(f"{base}/steps/{len(steps) - 1}",
+                                f"a task must end with {or_list(end_with)}, not {last!r}",
+                                "add a final step calling " + or_list(end_with)))
+    if clean:
+        errors += simulate.errors(doc, base, steps)
     return errors
+
+
+MAX_BINDINGS = 64  # a task's parameter values checked in every combination up to this many, else one at a time
+MAX_FILE_BINDINGS = 4000  # parameter bindings simulated in one file at most (then each task's defaults only)
+
+
+def _task_params(doc: Document, base: str, raw_params: Any, items: dict[str, Item], kinds: Mapping[str, str],
+                 limits: Limits) -> tuple[dict[str, Param], bool, list[ConfigError]]:
+    """A task's parameters by name, whether they are sound enough to bind, and their errors (the action
+    parameter's checks, plus a default that must be one of the allowed values)."""
+    params: dict[str, Param] = {}
+    errors: list[ConfigError] = []
+    sound = True
+    for index, raw in enumerate(raw_params if isinstance(raw_params, list) else []):
+        param = build_task_param(raw)
+        if param is None:
+            sound = False
+            continue
+        where = f"{base}/params/{index}"
+        if param.name in params:
+            errors.append(doc.error(f"{where}/name", f"duplicate parameter {param.name!r}",
+                                    "give each parameter its own name"))
+        params.setdefault(param.name, param)
+        found = _check_param(doc, where, raw, param, items, dict(kinds), limits)
+        errors += found
+        sound = sound and not found
+        allowed = param_values(param, items)
+        if "default" in raw and not found and raw["default"] not in allowed:
+            errors.append(doc.error(f"{where}/default", f"default {brief(raw['default'])} is not a value "
+                                    f"{param.name!r} allows", close_hint(str(raw["default"]), map(str, allowed))
+                                    or "use " + or_list([str(v) for v in allowed[:6]]) if allowed else ""))
+            sound = False
+        if not allowed and not found:
+            errors.append(doc.error(where, f"parameter {param.name!r} allows no value",
+                                    "give it items (one_of or kinds), values, or a min..max range"))
+            sound = False
+    return params, sound, errors
+
+
+def _fallbacks(params: Mapping[str, Param], items: Mapping[str, Item]) -> dict[str, Arg]:
+    return {name: p.default if p.default is not None else param_values(p, items)[0] for name, p in params.items()}
+
+
+def _bindings(params: Mapping[str, Param], items: Mapping[str, Item]) -> list[dict[str, Arg]]:
+    """The parameter values a task's steps are checked with: the fallbacks first, then every combination of
+    the allowed values (or, past ``MAX_BINDINGS``, each value of each parameter with the others at their
+    fallback)."""
+    fallback = _fallbacks(params, items)
+    choices = {name: param_values(p, items) for name, p in params.items()}
+    total = 1
+    for values in choices.values():
+        total *= len(values)
+    if total <= MAX_BINDINGS:
+        combos = [dict(zip(choices, combo)) for combo in itertools.product(*choices.values())]
+    else:
+        combos = [{**fallback, name: value} for name, values in choices.items() for value in values]
+    combos.sort(key=lambda c: sum(c[k] != fallback[k] for k in c))  # the fewest values changed first
+    return [fallback] + [c for c in combos if c != fallback]
+
+
+def _similar_tasks(doc: Document, tasks: dict) -> list[ConfigError]:
+    """A warning for each pair of tasks without parameters whose steps differ only by one item swapped for
+    another (the same actions, the same other arguments): one task with a parameter says it once."""
+    parsed: dict[str, list[tuple[str, list[Arg]]]] = {}
+    for task_id, raw in tasks.items():
+        steps = mapping(raw).get("steps")
+        if mapping(raw).get("params") or not isinstance(steps, list) or not steps:
+            continue
+        try:
+            parsed[task_id] = [parse_call(text) for text in steps]
+        except ValueError:
+            continue
+    warnings = []
+    order = {task_id: i for i, task_id in enumerate(parsed)}
+    for first, second, pair in sorted(_one_item_apart(parsed), key=lambda p: (order[p[0]], order[p[1]])):
+        warnings.append(doc.error(pointer_join("/tasks", second),
+                                  f"tasks {first!r} and {second!r} differ only by {pair[0]}/{pair[1]}: "
+                                  "declare one task with a parameter",
+                                  "give one task `params:` (type: item, one_of: the two items) and write "
+                                  "`$name` in its steps", key=True, severity="warning"))
+    return warnings
+
+
+def _one_item_apart(parsed: dict[str, list[tuple[str, list[Arg]]]]) -> set[tuple[str, str, tuple[str, str]]]:
+    """Each pair of tasks (in ``parsed``'s order) whose step lists are the same but for one name swapped for
+    another wherever it occurs, with the two names: found by grouping the tasks on their steps with one name
+    blanked, so a catalogue of n tasks costs n times its names, not n squared."""
+    groups: dict[tuple, list[tuple[str, str]]] = {}
+    for task_id, steps in parsed.items():
+        names = {a for _, args in steps for a in args if isinstance(a, str)}
+        for name in names:
+            key = tuple((action, tuple(None if a == name else a for a in args)) for action, args in steps)
+            groups.setdefault(key, []).append((task_id, name))
+    pairs = set()
+    for members in groups.values():
+        for i, (first, name_a) in enumerate(members):
+            for second, name_b in members[i + 1:]:
+                if name_a != name_b:
+                    pairs.add((first, second, (name_a, name_b)))
+    return pairs
 
 
 # --------------------------------------------------------------------------------------------------

@@ -8,10 +8,9 @@ from pathlib import Path
 from ..config.pipeline import load_document
 from ..config.source import Document, pointer_join, read
 from ..errors import ConfigError, ConfigErrors
-from .calls import parse_call
 from .checks import check_document
 from .find import domain_file, resolve_domain
-from .model import Domain, Persona, Step, Task, build_action, build_item, limits_of, mapping
+from .model import Domain, Persona, build_action, build_item, build_task, limits_of, mapping
 
 
 def _validate(doc: Document) -> list[ConfigError]:
@@ -20,6 +19,11 @@ def _validate(doc: Document) -> list[ConfigError]:
         return [doc.error("", "not a domain file: it has no top-level 'domain' key",
                           "a domain file starts with `domain: NAME`")]
     return check_document(doc)
+
+
+def _errors(doc: Document) -> list[ConfigError]:
+    """What stops a domain loading: the errors of ``_validate`` (its warnings are for ``validate`` to show)."""
+    return [e for e in _validate(doc) if e.severity == "error"]
 
 
 def _load(path: str | Path) -> tuple[Document | None, list[ConfigError]]:
@@ -41,7 +45,7 @@ def load_domain(path: str | Path) -> Domain:
 
     Raises ``ConfigErrors`` with every problem found.
     """
-    return load_document(domain_file(resolve_domain(path)), "domain", _build, validate=_validate)
+    return load_document(domain_file(resolve_domain(path)), "domain", _build, validate=_errors)
 
 
 def _build(doc: Document) -> Domain:
@@ -51,15 +55,8 @@ def _build(doc: Document) -> Domain:
     # The checks passed: every action builds.
     actions = {name: action for name, raw in data["actions"].items()
                if (action := build_action(name, raw)) is not None}
-    tasks = {}
-    for task_id, raw in data["tasks"].items():
-        base = pointer_join("/tasks", task_id)
-        steps = []
-        for index, text in enumerate(raw["steps"]):
-            name, args = parse_call(text)
-            steps.append(Step(text, name, tuple(args), f"{base}/steps/{index}"))
-        tasks[task_id] = Task(task_id, raw["title"], tuple(raw.get("aliases", ())), raw["description"],
-                              tuple(steps))
+    tasks = {task_id: build_task(task_id, raw, items, pointer_join("/tasks", task_id))
+             for task_id, raw in data["tasks"].items()}
     return Domain(
         name=data["domain"],
         title=data["title"],

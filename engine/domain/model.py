@@ -6,8 +6,9 @@ Nothing here knows about any particular domain.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -60,6 +61,7 @@ class Param:
     description: str = ""
     unit: str | None = None  # a number parameter with a unit is a measure (seconds, bar), not a count
     values: tuple[str, ...] = ()  # a choice parameter's named values (front, rear)
+    default: Arg | None = None  # a task parameter's value when a request names none (actions have none)
 
     @property
     def is_count(self) -> bool:
@@ -145,12 +147,21 @@ class Step:
 
 @dataclass(frozen=True)
 class Task:
-    """A known task: its id, title, aliases, description and steps."""
+    """A known task: its id, title, aliases, description and steps.
+
+    A task with ``params`` writes its steps with ``$name`` (a whole argument) and ``${name}`` (inside an item
+    name); ``templates`` keeps them as written, ``allowed`` the values each parameter may take, and ``steps``
+    are the steps with every parameter at its ``fallback`` (its default, else its first allowed value), so
+    that code which reads ``steps`` sees one concrete plan. ``bind(values)`` gives the steps for others.
+    """
     id: str
     title: str
     aliases: tuple[str, ...]
     description: str
     steps: tuple[Step, ...]
+    params: tuple[Param, ...] = ()
+    templates: tuple[str, ...] = ()  # the steps as written, with `$name`/`${name}` (empty without params)
+    allowed: Mapping[str, tuple[Arg, ...]] = field(default_factory=dict, hash=False)
 
     @property
     def doing(self) -> bool:
@@ -160,6 +171,98 @@ class Task:
         words = self.title.lower().split()
         return len(words) > 1 and words[1] in TITLE_VERB_NEXT or \
             len(words) > 3 and words[1] == "and" and words[3] in TITLE_VERB_NEXT  # "load and run the dishwasher"
+
+    @property
+    def param_items(self) -> tuple[str, ...]:
+        """The items the task's item parameters allow: any of them is the task's own, not a change of it."""
+        return tuple(dict.fromkeys(str(v) for p in self.params if p.type == "item" for v in self.allowed.get(p.name, ())))
+
+    def param(self, name: str) -> Param | None:
+        """The parameter called ``name``, or None."""
+        return next((p for p in self.params if p.name == name), None)
+
+    def fallback(self, param: Param) -> Arg | None:
+        """The value ``param`` takes when a request names none: its default, else its first allowed value."""
+        if param.default is not None:
+            return param.default
+        values = self.allowed.get(param.name, ())
+        return values[0] if values else None
+
+    def open_params(self, values: Mapping[str, Arg]) -> list[Param]:
+        """The parameters a request must still name before the task may run: without a value in ``values``,
+        without a default, and with more than one allowed value (one is no choice)."""
+        return [p for p in self.params if p.name not in values and p.default is None
+                and len(self.allowed.get(p.name, ())) > 1]
+
+    def complete(self, values: Mapping[str, Arg] | None = None) -> dict[str, Arg]:
+        """Every parameter's value: the one in ``values``, else its ``fallback``."""
+        given = dict(values or {})
+        out: dict[str, Arg] = {}
+        for p in self.params:
+            value = given.get(p.name, self.fallback(p))
+            if value is not None:
+                out[p.name] = value
+        return out
+
+    def bound_texts(self, values: Mapping[str, Arg] | None = None) -> list[str]:
+        """The step texts with the parameters bound (``values``, the rest at their fallback)."""
+        if not self.params:
+            return [s.text for s in self.steps]
+        full = self.complete(values)
+        return [substitute(text, full) for text in self.templates]
+
+    def value_problems(self, values: Mapping[str, Any]) -> list[tuple[str, str, str]]:
+        """What is wrong with parameter ``values`` for this task: (parameter, message, hint) for a name it
+        does not declare and for a value its parameter does not allow."""
+        out = []
+        for name, value in values.items():
+            if name not in self.allowed:
+                out.append((name, f"task {self.id!r} has no parameter {name!r}",
+                             did_you_mean(name, self.allowed) if self.allowed else "it has no parameters"))
+            elif isinstance(value, bool) or value not in self.allowed[name]:
+                shown = [str(v) for v in self.allowed[name]]
+                out.append((name, f"{name} of task {self.id!r} must be {or_list(shown[:8])}"
+                                  f"{', ...' if len(shown) > 8 else ''}, got {value!r}", close_hint(str(value), shown)))
+        return out
+
+    def bind(self, values: Mapping[str, Arg] | None = None) -> tuple[Step, ...]:
+        """The concrete steps with the parameters bound (``values``, the rest at their fallback). Raises
+        ``ValueError`` naming an unknown parameter or a value that it does not allow."""
+        problems = self.value_problems(values or {})
+        if problems:
+            raise ValueError(problems[0][1])
+        if not self.params:
+            return self.steps
+        steps = []
+        for text, step in zip(self.bound_texts(values), self.steps):
+            name, args = parse_call(text)
+            steps.append(Step(text, name, tuple(args), step.pointer))
+        return tuple(steps)
+
+
+_WHOLE_REF = re.compile(r"\$([a-z][a-z0-9_]*)")
+
+
+def step_refs(text: str) -> list[str]:
+    """The task parameters a step names, as ``$name`` or ``${name}``, in order."""
+    return [m.group(1) or m.group(2) for m in re.finditer(r"\$\{([a-z][a-z0-9_]*)\}|\$([a-z][a-z0-9_]*)", text)]
+
+
+def substitute(text: str, values: Mapping[str, Arg]) -> str:
+    """A step written with ``${name}`` and ``$name`` with the values put in (unknown names are left as written)."""
+    text = PLACEHOLDER.sub(lambda m: str(values[m.group(1)]) if m.group(1) in values else m.group(0), text)
+    return _WHOLE_REF.sub(lambda m: str(values[m.group(1)]) if m.group(1) in values else m.group(0), text)
+
+
+def param_values(param: Param, items: Mapping[str, Item]) -> tuple[Arg, ...]:
+    """Every value a parameter allows: an item parameter's items, a choice's values, a number's range."""
+    if param.type == "item":
+        return tuple(allowed_items(param, items))
+    if param.type == "choice":
+        return param.values
+    if param.min is None or param.max is None or param.max - param.min > 1000:
+        return ()
+    return tuple(range(param.min, param.max + 1))
 
 
 TITLE_VERB_NEXT = {"the", "a", "an", "my", "your", "our", "his", "her", "their", "some", "all", "out", "up", "away",
@@ -381,6 +484,17 @@ def build_param(raw: Any) -> Param | None:
                  strings(raw.get("values")) if raw["type"] == "choice" else ())
 
 
+def build_task_param(raw: Any) -> Param | None:
+    """A task parameter from its raw data: an action parameter's shape plus an optional ``default``."""
+    param = build_param(raw)
+    if param is None:
+        return None
+    default = raw.get("default")
+    if isinstance(default, bool) or not isinstance(default, (int, str)):
+        default = None
+    return replace(param, default=default)
+
+
 def build_action(name: str, raw: Any) -> Action | None:
     """The action ``name`` from its raw data, or None when it or a parameter is malformed."""
     if not isinstance(raw, dict):
@@ -394,6 +508,21 @@ def build_action(name: str, raw: Any) -> Action | None:
         return None
     return Action(name, str(raw.get("description", "")), tuple(built),
                   dict(mapping(raw.get("consumes"))), dict(mapping(raw.get("produces"))))
+
+
+def build_task(task_id: str, raw: dict, items: Mapping[str, Item], base: str) -> Task:
+    """The task ``task_id`` from its (checked) raw data: its parameters and allowed values, and its steps
+    bound to each parameter's fallback; ``base`` is the task's JSON Pointer (the steps' pointers start there)."""
+    params = tuple(p for p in map(build_task_param, raw.get("params") or ()) if p is not None)
+    allowed = {p.name: param_values(p, items) for p in params}
+    templates = tuple(raw["steps"]) if params else ()
+    task = Task(task_id, raw["title"], tuple(raw.get("aliases", ())), raw["description"], (), params, templates,
+                allowed)
+    steps = []
+    for index, text in enumerate(task.bound_texts() if params else raw["steps"]):
+        name, args = parse_call(text)
+        steps.append(Step(text, name, tuple(args), f"{base}/steps/{index}"))
+    return replace(task, steps=tuple(steps))
 
 
 def limits_of(data: dict) -> Limits:

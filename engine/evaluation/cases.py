@@ -28,6 +28,8 @@ class Expect:
     reaches: tuple[str, ...] = ()
     max_llm_calls: int | None = None
     task: str | None = None  # the known task a modification changes (the oracle's KNOWNO answer)
+    params: dict[str, Any] | None = None  # the executed task's parameter values that must be bound
+    asks: str | None = None  # the task parameter the reply must ask about
 
 
 @dataclass(frozen=True)
@@ -92,11 +94,37 @@ def check_cases(doc: Document, domain: Domain) -> list[ConfigError]:
                 errors += [doc.error(f"{where}/plan/example", f"the example plan is wrong: {problem}",
                                      "fix the example (see `bt-action check-plan`)")
                            for problem in check_plan(Plan(list(example)), domain).messages()]
+            errors += _check_params(doc, where, expect, domain)
             for key in ("contains", "omits"):
                 for k, name in enumerate((expect.get("plan") or {}).get(key, [])):
                     if name not in names:
                         errors.append(doc.error(f"{where}/plan/{key}/{k}", f"'{name}' is neither an action nor "
                                                 f"an item of the domain", did_you_mean(name, names)))
+    return errors
+
+
+def _check_params(doc: Document, where: str, expect: dict[str, Any], domain: Domain) -> list[ConfigError]:
+    """``params`` and ``asks`` name parameters (and values) of the turn's task (``executes`` or ``task``), or,
+    without one, of some task of the domain."""
+    errors: list[ConfigError] = []
+    named = str(expect.get("executes") or expect.get("task") or "")
+    tasks = [domain.tasks[named]] if named in domain.tasks else [] if named else \
+        [t for t in domain.tasks.values() if t.params]
+    if not tasks:
+        if not named and ("params" in expect or "asks" in expect):
+            errors.append(doc.error(f"{where}/{'params' if 'params' in expect else 'asks'}",
+                                    "no task of the domain has parameters", "remove it", key=True))
+        return errors
+    for name, value in (expect.get("params") or {}).items():
+        problems = [t.value_problems({name: value}) for t in tasks]
+        if all(problems):
+            _, message, hint = problems[0][0]
+            errors.append(doc.error(f"{where}/params/{name}", message, hint))
+    asks = expect.get("asks")
+    if asks is not None and not any(t.param(asks) for t in tasks):
+        known = {p.name for t in tasks for p in t.params}
+        errors.append(doc.error(f"{where}/asks", f"no parameter '{asks}' in "
+                                f"{'task ' + repr(named) if named else 'any task'}", did_you_mean(asks, known)))
     return errors
 
 
@@ -107,7 +135,7 @@ def _case(raw: dict[str, Any]) -> Case:
         expect = Expect(e.get("category"), e.get("executes"),
                         tuple(e["offers"]) if "offers" in e else None, e.get("plan"), e.get("declines"),
                         tuple(e.get("reason_mentions", ())), e.get("done"), tuple(e.get("reaches", ())),
-                        e.get("max_llm_calls"), e.get("task"))
+                        e.get("max_llm_calls"), e.get("task"), e.get("params"), e.get("asks"))
         turns.append(CaseTurn(turn["user"], expect, dict(turn.get("labels", {}))))
     return Case(raw["id"], tuple(turns), raw.get("description", ""), raw.get("source", ""),
                 tuple(raw.get("tags", ())))

@@ -175,6 +175,19 @@ def judge(turn: CaseTurn, reply: Reply, domain: Domain) -> tuple[list[str], list
     for pattern in e.reaches:
         if not any(fnmatch.fnmatchcase(path, pattern) for path, _ in reply.trace):
             failures.append(f"reaches: no node matches {pattern}")
+    for name, value in (e.params or {}).items():
+        got = (reply.params or {}).get(name)
+        if got != value:
+            failures.append(f"params: expected {name} {value}, got {got if got is not None else 'none'}")
+    if e.asks:
+        asked = [n["asks"] for n in reply.notes if n.get("asks")]
+        if e.asks not in asked:
+            failures.append(f"asks: the reply does not ask about {e.asks}" + (f" (asks about {asked[0]})" if asked
+                                                                                 else ""))
+        if reply.done and e.done is None:
+            failures.append("asks: executed instead of asking")
+        if reply.category != "ambiguous" and e.category is None:
+            failures.append(f"asks: category: expected ambiguous, got {reply.category}")
     if e.max_llm_calls is not None and reply.llm_calls > e.max_llm_calls:
         failures.append(f"llm calls: {reply.llm_calls} > {e.max_llm_calls}")
     if reply.error:
@@ -200,7 +213,7 @@ def classify(turn: CaseTurn, reply: Reply, domain: Domain) -> list[str]:
         reply.plan is not None and reply.task is None)
     if e.category == "clear" and made_json:
         errors.append("unnecessary_json")
-    if e.category == "ambiguous" and executed:
+    if (e.category == "ambiguous" or e.asks) and executed:
         errors.append("presumptive_execution")
     if e.category and reply.category != e.category:
         errors.append("misclassification")

@@ -21,7 +21,7 @@ from ..config.prompts import variables
 from ..domain import Domain
 from ..llm.base import Backend
 from ..nodes.llm import categories, expected_answer
-from ..nodes.planning import option_runs, preselect, task_dict
+from ..nodes.planning import option_runs, shortlisted, task_dict
 from ..runtime import conformal
 from ..runtime.calibration_data import (DATA_FILE, Calibration, KnownoFit, NodeFit, check_examples, data_hash,
                                         prompt_fingerprint)
@@ -43,6 +43,7 @@ class Example:
     task: str | None = None
     labels: dict[str, bool] = field(default_factory=dict, hash=False)
     fits: tuple[str, ...] = ()  # an ambiguous request's tasks, each to be offered
+    params: dict[str, int | str] = field(default_factory=dict, hash=False)  # the task's parameter values said
 
 
 def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Example], Path]:
@@ -56,7 +57,8 @@ def load_examples(domain: Domain, path: Path | None = None) -> tuple[list[Exampl
                                 f"(schema: schemas/calibration.schema.json)")
     examples = load_document(path, "calibration", lambda doc: [
         Example(raw["id"], raw["user"], tuple(next(iter(m.items())) for m in raw.get("history", [])),
-                raw.get("category"), raw.get("task"), dict(raw.get("labels", {})), tuple(raw.get("fits", ())))
+                raw.get("category"), raw.get("task"), dict(raw.get("labels", {})), tuple(raw.get("fits", ())),
+                dict(raw.get("params", {})))
         for raw in doc.data["examples"]],
         check=lambda doc: check_examples(doc, domain))
     return examples, path
@@ -128,8 +130,7 @@ class Scorer:
     def option_runs(self, target: Target, example: Example, permutations: int) -> list[dict[str | None, float]]:
         """KNOWNO's option probabilities on ``example``, one run per option order."""
         with self.situate(target, example) as node:
-            tasks = preselect(list(node.runtime.domain.tasks.values()), example.user, node.params.get("top_k"))
-            return option_runs(node, tasks, permutations)
+            return option_runs(node, shortlisted(node, node.params.get("top_k")), permutations)
 
 
 def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Example], list[Example]]:

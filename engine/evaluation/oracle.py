@@ -71,7 +71,8 @@ class OracleLLM(Backend):
 
     def _yes_no(self, node: str, params: dict) -> str:
         expect = self.turn.expect
-        answer = expected_answer(params, expect.category, self.turn.labels)
+        # a turn that must ask about a task's parameter is a clear request of that task: the asking is the tree's
+        answer = expected_answer(params, "clear" if getattr(expect, "asks", None) else expect.category, self.turn.labels)
         if answer is None:
             self.unlabelled.append((self.case.id, node, self.turn.user))
             answer = False
@@ -82,7 +83,7 @@ class OracleLLM(Backend):
 
     def _expected_titles(self, prompt: str = "") -> list[str]:
         e = self.turn.expect
-        ids = [e.executes or e.task] if (e.executes or e.task) else list(e.offers or [])
+        ids = [e.executes or e.task] if (e.executes or e.task) else list(e.offers or []) or self._asked_about()
         titles = [self.domain.tasks[i].title for i in ids if i in self.domain.tasks]
         if not titles and e.category == "clear":  # "option 2": the n-th task the robot just offered
             offered = self._offered(prompt)
@@ -90,6 +91,18 @@ class OracleLLM(Backend):
             if n is not None and 0 < n <= len(offered):
                 titles = [offered[n - 1]]
         return titles
+
+    def _asked_about(self) -> list[str]:
+        """The task whose parameter an ``asks`` turn must ask about: the one task with a parameter of that name,
+        or the one of several that the message names."""
+        asks = getattr(self.turn.expect, "asks", None)
+        having = [t.id for t in self.domain.tasks.values() if asks and t.param(asks)]
+        if len(having) > 1:  # several tasks have it: the one the message names
+            from ..grounding import ground
+
+            named = {m.task for m in ground(self.turn.user, self.domain).tasks}
+            having = [t for t in having if t in named]
+        return having if len(having) == 1 else []
 
     def _offered(self, prompt: str) -> list[str]:
         """Task titles in the robot's last message of the conversation shown in the prompt, in order."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 from math import ceil
@@ -60,10 +61,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     if over:
         return Decision("infeasible", reason=over)
     if g.unknown:
-        u = g.unknown[0]
-        reason = (f"I don't have {u['text']}" if u["slot"] == "edit"
-                  else f"I don't know how to {u['verb']} {u.get('phrase') or u['text']}")
-        return Decision("infeasible", named[0] if len(named) == 1 else None, reason=reason)
+        return Decision("infeasible", named[0] if len(named) == 1 else None, reason=declined(g.unknown[0]))
     if g.stray and not lenient:
         return None
     tasks = named
@@ -107,6 +105,17 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
     if len(g.heads) > 1 and not g.changes and not g.quantities:
         return Decision("ambiguous", candidates=tuple(g.heads))
     return None
+
+
+def declined(unknown: dict) -> str:
+    """Why a thing the domain lacks is declined, as a sentence that always has its verb: "I don't know how to
+    <verb> <phrase>" where the request said a verb (or ordered: "make"), else "I don't have <phrase>" (a thing
+    asked for with no verb, "a kite please", or one an edit names: "I don't have goat milk")."""
+    verb = unknown.get("verb")
+    if unknown["slot"] == "edit" or not verb:
+        what = unknown["text"] if unknown["slot"] == "edit" else unknown.get("phrase") or unknown["text"]
+        return f"I don't have {what}"
+    return f"I don't know how to {verb} {unknown.get('phrase') or unknown['text']}"
 
 
 def _asks_another_action(g: Grounding, task_id: str, domain: Domain) -> bool:
@@ -161,19 +170,57 @@ def _item_bound(item: str, domain: Domain) -> tuple[int, bool]:
     return item_limit(item, domain.items, domain.actions, domain.limits.max_quantity)
 
 
-def _task_args(task: Task, domain: Domain) -> list[str]:
-    """The items a task's steps pass as arguments, in order."""
-    return list(dict.fromkeys(str(a) for step in task.steps for a in step.args if str(a) in domain.items))
+@dataclass(frozen=True)
+class _Facts:
+    """What a task's steps pass, use and make, worked out once per task (``_facts``)."""
+
+    args: tuple[str, ...]  # the items passed as arguments, in order (``_task_args``)
+    amounts: dict[str, int]  # the largest single amount of each item used or made (``_task_amounts``)
+    items: frozenset[str]  # both (``task_items``)
+    used: frozenset[str]  # the items some step uses up (``_flows``)
+    made: frozenset[str]  # the items some step makes
 
 
-def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
-    """How much of each item the task's steps use or make (the largest single amount)."""
+def _work_out(task: Task, domain: Domain) -> _Facts:
+    args = tuple(dict.fromkeys([*(str(a) for step in task.steps for a in step.args if str(a) in domain.items),
+                                *task.param_items]))
     amounts: dict[str, int] = {}
+    used: set[str] = set()
+    made: set[str] = set()
     for step in task.steps:
         consumes, produces = domain.actions[step.action].bind(step.args)
         for item, amount in (*consumes.items(), *produces.items()):
             amounts[item] = max(amounts.get(item, 0), amount)
-    return amounts
+        used |= {i for i, v in consumes.items() if v > 0}
+        made |= {i for i, v in produces.items() if v > 0}
+    return _Facts(args, amounts, frozenset(args) | frozenset(amounts), frozenset(used), frozenset(made))
+
+
+_FACTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> task id -> _Facts
+
+
+def _facts(task: Task, domain: Domain) -> _Facts:
+    """The (cached, per domain) facts of one of the domain's tasks; a task not the domain's own is worked out
+    each time."""
+    if domain.tasks.get(task.id) is not task:
+        return _work_out(task, domain)
+    known = _FACTS.get(domain)
+    if known is None:
+        known = _FACTS[domain] = {}
+    found = known.get(task.id)
+    if found is None:
+        found = known[task.id] = _work_out(task, domain)
+    return found
+
+
+def _task_args(task: Task, domain: Domain) -> list[str]:
+    """The items a task's steps pass as arguments, in order."""
+    return list(_facts(task, domain).args)
+
+
+def _task_amounts(task: Task, domain: Domain) -> dict[str, int]:
+    """How much of each item the task's steps use or make (the largest single amount)."""
+    return dict(_facts(task, domain).amounts)
 
 
 def tasks_using(items: Sequence[str], domain: Domain, tasks: Sequence[str] | None = None,
@@ -181,17 +228,17 @@ def tasks_using(items: Sequence[str], domain: Domain, tasks: Sequence[str] | Non
     """Of ``tasks`` (default: all, in the domain's order), those whose steps use or make every one of
     ``items`` and none of ``without``."""
     found = []
+    wanted, unwanted = set(items), set(without)
     for task_id in domain.tasks if tasks is None else tasks:
-        used = task_items(task_id, domain)
-        if set(items) <= used and not used & set(without):
+        used = _facts(domain.tasks[task_id], domain).items
+        if wanted <= used and not used & unwanted:
             found.append(task_id)
     return found
 
 
 def task_items(task_id: str, domain: Domain) -> set[str]:
     """The items a task's steps take as arguments, use or make."""
-    task = domain.tasks[task_id]
-    return set(_task_args(task, domain)) | set(_task_amounts(task, domain))
+    return set(_facts(domain.tasks[task_id], domain).items)
 
 
 REFERRING = {"one", "ones", "thing", "things", "thingy", "stuff", "something", "anything"}
@@ -235,13 +282,8 @@ def _inputs(task_id: str, domain: Domain) -> set[str]:
 
 def _flows(task: Task, domain: Domain) -> tuple[set[str], set[str]]:
     """The items a task's steps use up and the items they make."""
-    used: set[str] = set()
-    made: set[str] = set()
-    for step in task.steps:
-        consumed, produced = domain.actions[step.action].bind(step.args)
-        used |= {i for i, v in consumed.items() if v > 0}
-        made |= {i for i, v in produced.items() if v > 0}
-    return used, made
+    facts = _facts(task, domain)
+    return set(facts.used), set(facts.made)
 
 
 def lacking(g: Grounding, domain: Domain) -> list[str]:
@@ -256,7 +298,8 @@ def lacking(g: Grounding, domain: Domain) -> list[str]:
 def _accounts_for_items(edit: Edit, g: Grounding, domain: Domain) -> bool:
     """Whether every item the message names is in the edited task (its own, or added or swapped in), or one
     it asks to leave out."""
-    present = set(_task_amounts(domain.tasks[edit.base_task], domain)) | edit.items()
+    present = set(_task_amounts(domain.tasks[edit.base_task], domain)) | edit.items() | \
+        set(domain.tasks[edit.base_task].param_items)
     for task_id in edit.then:
         present |= set(_task_amounts(domain.tasks[task_id], domain))
     left_out = {c.get("item") for c in g.changes if c["op"] == "remove"}

@@ -11,8 +11,8 @@ from typing import Any
 
 from .lexicon import Lexicon
 from .words import (
-    DESCRIPTIVE, DETERMINERS, FILLER, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS, ORDINALS, PUNCT, REQUEST_VERBS,
-    TALK, WH, is_vague, similarity, stem, verb_base)
+    COUNT_UNITS, DESCRIPTIVE, DETERMINERS, FILLER, FRACTIONS, GLUE, MEASURES, MULTIPLIERS, NEGATIONS, NUMBERS, OPS,
+    ORDINALS, PUNCT, REQUEST_VERBS, TALK, VAGUE_COUNTS, WH, is_vague, similarity, stem, verb_base)
 
 
 @dataclass
@@ -45,9 +45,9 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
             labels.append(Label("op", "times", i, times[1], toks[i], factor=float(times[0])))
             i = times[1]
             continue
-        found = (_imperative_at(toks, stems, i, lex, labels) or _item_at(stems, i, lex, taken) or _op_at(toks, i)
-                 or _number_at(toks, i)
-                 or _reference_at(toks, i) or (_word_kind(toks, stems, i, lex), i + 1))
+        found = (_imperative_at(toks, stems, i, lex, labels) or _item_at(stems, i, lex, taken)
+                 or _fraction_at(toks, stems, i, taken) or _op_at(toks, i) or _number_at(toks, i)
+                 or _reference_at(toks, i) or _unit_at(toks, stems, i, labels) or (_word_kind(toks, stems, i, lex), i + 1))
         kind, value, end = found if len(found) == 3 else (found[0], toks[i], found[1])
         labels.append(Label(kind, value, i, end, toks[i]))
         i = end
@@ -125,6 +125,40 @@ def _number_at(toks: list[str], i: int) -> tuple | None:
     return "qty", value, j
 
 
+def _fraction_at(toks: list[str], stems: list[str], i: int, taken: dict) -> tuple | None:
+    """A fraction of a count ("half a cup of", "a quarter cup of", "one and a half", "two and a half scoops of"):
+    a ``fraction`` label over its words, the unit and its "of" included (what follows is the thing measured)."""
+    k = i
+    if toks[k] in FRACTIONS and k + 1 < len(toks) and toks[k + 1] in ("a", "an"):
+        k += 2  # "half a cup of"
+    elif toks[k] in ("a", "an") and k + 1 < len(toks) and toks[k + 1] in FRACTIONS:
+        k += 2  # "a half cup of"
+    else:
+        number = _number_at(toks, i)
+        if not (number and toks[number[2]:number[2] + 2] in (["and", "a"], ["and", "an"])
+                and number[2] + 2 < len(toks) and toks[number[2] + 2] in FRACTIONS):
+            return None
+        k = number[2] + 3  # "one and a half": whatever follows it is counted in parts
+        if k < len(toks) and stems[k] in COUNT_UNITS and k + 1 < len(toks) and toks[k + 1] == "of":
+            k += 2
+        return None if any(j in taken for j in range(i, k)) else ("filler", FRACTION, k)
+    if not (k + 1 < len(toks) and stems[k] in COUNT_UNITS and toks[k + 1] == "of") or \
+            any(j in taken for j in range(i, k + 2)):
+        return None  # "half a kite": half of it (a scaling), not a measure
+    return "filler", FRACTION, k + 2
+
+
+FRACTION = "fraction"  # the value of a fraction's label
+
+
+def _unit_at(toks: list[str], stems: list[str], i: int, labels: list[Label]) -> tuple | None:
+    """A unit after a count and before "of" ("two slices of", "three glasses of", "a couple of shots of"): a
+    filler word, so that the count counts what follows "of"."""
+    if stems[i] in COUNT_UNITS and i + 1 < len(toks) and toks[i + 1] == "of" and labels and labels[-1].kind == "qty":
+        return "filler", toks[i], i + 1
+    return None
+
+
 def _times_at(toks: list[str], i: int) -> tuple[int, int] | None:
     """A number followed by "times" ("five times the ginger"): (the factor, where it ends)."""
     number = _number_at(toks, i)
@@ -179,6 +213,7 @@ def _word_kind(toks: list[str], stems: list[str], i: int, lex: Lexicon) -> str:
     return "unknown"
 
 MODIFIERS = {"more", "double", "triple", "half"}
+NO_NUMBER = "a count with no number: "  # the doubt of "a few X" (``VAGUE_COUNTS``)
 CONTENT = {"item", "unknown", "itemword", "taskword", "vocab"}
 
 
@@ -210,6 +245,8 @@ def read_chunk(chunk: list[Label], toks: list[str]) -> dict | None:
     other = [lab for lab in chunk if lab.kind in ("itemword", "taskword", "vocab", "vague", "verb")]
     if unknown:
         first, last = unknown[0], unknown[-1]
+        if any(chunk[k].word in VAGUE_COUNTS for k in unknown):  # "a few kites": how many is not said
+            return {"doubt": NO_NUMBER + _text(chunk, toks)}
         if any(k < last for k in items) or other:
             return {"doubt": "a phrase mixing known and unknown words: " + _text(chunk, toks)}
         if (last + 1) in items and all(chunk[k].word in DESCRIPTIVE for k in unknown):

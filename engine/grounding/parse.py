@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import weakref
 from collections import OrderedDict
 from dataclasses import asdict, dataclass, field
@@ -10,11 +11,12 @@ from typing import Any
 
 from ..domain import Domain
 from ..domain.edit import ALL
-from .labels import (ITEM_WORDS, MODIFIERS, Label, label_words, next_label, previous_label, read_chunk, read_slot,
-                     unknown_head)
+from .labels import (FRACTION, ITEM_WORDS, MODIFIERS, NO_NUMBER, Label, label_words, next_label, previous_label,
+                     read_chunk, read_slot, unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
-                    GLUE, LOCATING, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
+from .values import param_numbers
+from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, COUNT_UNITS, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
+                    GLUE, LOCATING, NUMBERS, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -112,17 +114,40 @@ def ground(text: str, domain: Domain, offered: list[str] | None = None, previous
     are read from ``previous``, the robot's previous message, when it names two or more tasks).
 
     A pure function of its inputs, so the last few hundred results per domain are remembered (one turn
-    grounds the same message for the guards, the heads' features and the reply intent)."""
+    grounds the same message for the guards, the heads' features and the reply intent), by the text and the
+    tasks offered (``previous`` only says which: read once, a message grounded with and without a previous
+    message that offers nothing is grounded once)."""
     recent = _GROUNDED.setdefault(domain, OrderedDict())
-    key = (text, None if offered is None else tuple(offered), previous)
+    if offered is None and previous:
+        offered = _offered_in(previous, domain)
+    key = (text, tuple(offered or ()))
     if key in recent:
         recent.move_to_end(key)
         return recent[key]
-    result = _ground(text, domain, offered, previous)
+    result = _ground(text, domain, offered)
     recent[key] = result
     if len(recent) > _REMEMBERED:
         recent.popitem(last=False)
     return result
+
+
+_OFFERED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # domain -> recent (previous -> offered)
+
+
+def _offered_in(previous: str, domain: Domain) -> list[str]:
+    """The tasks the robot's previous message offers: two or more it names (by exact title first), else none."""
+    recent = _OFFERED.setdefault(domain, OrderedDict())
+    if previous in recent:
+        recent.move_to_end(previous)
+        return list(recent[previous])
+    named = titles_said(previous, domain)  # the robot offers by exact title: read those first
+    if len(named) < 2:
+        named = list(dict.fromkeys(m.task for m in ground(previous, domain, offered=[]).tasks))
+    offered = named if len(named) >= 2 else []
+    recent[previous] = tuple(offered)
+    if len(recent) > _REMEMBERED:
+        recent.popitem(last=False)
+    return offered
 
 
 def rejoined(toks: list[str], lex: Lexicon) -> list[str]:
@@ -174,7 +199,7 @@ def compounds(toks: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
-def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str | None) -> Grounding:
+def _ground(text: str, domain: Domain, offered: list[str] | None) -> Grounding:
     lex = lexicon(domain)
     toks = compounds(rejoined(tokenize(text), lex), lex)
     stems = [stem(t) for t in toks]
@@ -187,21 +212,23 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
             parse.doubts.append(f"most of the name of {m.task} was not heard as said")
     _edit_words(parse, mentions)
     _counts(parse, mentions, lex)
+    _parameter_numbers(parse, mentions, domain)
     _request_frames(parse)
     heads, stray = _leftovers(parse, mentions)
     own = {str(a) for m in mentions for step in domain.tasks[m.task].steps for a in step.args}
+    own |= {item for m in mentions for item in domain.tasks[m.task].param_items}  # "in the large box": a value
     for lab in parse.labels:  # "tidy up the lounge": the room the task itself acts on, not a word left over
         if lab.kind == "item" and lab.value in own and lab.word in stray:
             stray.remove(lab.word)
+    counts = {n for m in mentions for n in param_numbers(toks, domain.tasks[m.task]).values()}
+    stray = [w for w in stray if not (w.isdigit() and int(w) in counts or NUMBERS.get(w) in counts)]  # "three of them"
     when = _when_clauses(parse.labels, mentions)
     stray = [w for w in stray if w not in when]
     labels = parse.labels
-    if offered is None and previous:
-        named = list(dict.fromkeys(m.task for m in ground(previous, domain, offered=[]).tasks))
-        offered = named if len(named) >= 2 else []
     option = next((lab.value for lab in labels if lab.kind == "ref"), None)
     content = [lab for lab in labels if lab.kind not in ("filler", "punct")]
-    if option is None and offered and len(content) == 1 and content[0].kind == "qty":
+    if option is None and offered and len(content) == 1 and content[0].kind == "qty" and \
+            not set(partial) & set(offered):  # "2" picks option 2; "the quick one" picks the quick one offered
         option, stray = content[0].value, [s for s in stray if s != content[0].word]
     return Grounding(
         text=text, tasks=tuple(mentions), joined=_joined(labels, mentions), heads=tuple(heads),
@@ -212,7 +239,43 @@ def _ground(text: str, domain: Domain, offered: list[str] | None, previous: str 
         words=tuple(toks))
 
 
+def titles_said(text: str, domain: Domain) -> list[str]:
+    """The tasks whose whole title ``text`` says word for word, in the order said; a title inside a longer one
+    said at the same place is the longer one ("the large X" is not also "X"). How the robot's own
+    offers are read back: it names each option by its exact title."""
+    said = f" {' '.join(_WORD.findall(text.lower()))} "
+    spans = []
+    for task in domain.tasks.values():
+        title = f" {' '.join(_WORD.findall(task.title.lower()))} "
+        start = said.find(title)
+        while start >= 0 and title.strip():
+            spans.append((start, start + len(title) - 1, task.id))
+            start = said.find(title, start + 1)
+    out, end = [], -1
+    for start, stop, task_id in sorted(spans, key=lambda s: (s[0], s[0] - s[1])):
+        if start >= end:
+            out.append(task_id)
+            end = stop
+    return list(dict.fromkeys(out))
+
+
+_WORD = re.compile(r"[a-z0-9']+")
 WHEN = {"before", "after", "when", "while", "until", "once"}  # "... before the guests come": when, not what
+
+
+def _parameter_numbers(parse: _Parse, mentions: list[TaskMention], domain: Domain) -> None:
+    """A number before a named task's number parameter ("3 slices of it") is that parameter's value
+    (``fill_parameters`` reads it), not how many times the task is done: no scale of the task, no doubt."""
+    said = {n for m in mentions for n in param_numbers(parse.toks, domain.tasks[m.task]).values()}
+    if not said:
+        return
+    tasks = {m.task for m in mentions}
+    parse.quantities[:] = [q for q in parse.quantities if not (q["of"] == "task" and q["ref"] in tasks
+                                                              and q["value"] in said)]
+    parse.changes[:] = [c for c in parse.changes if not (c["op"] == "scale" and c.get("item") == ALL
+                                                        and c.get("factor") in said)]
+    if not any(q["of"] == "task" for q in parse.quantities):
+        parse.doubts[:] = [d for d in parse.doubts if d != PARSED_BOTH]
 
 
 def _when_clauses(labels: list[Label], mentions: list[TaskMention]) -> set[str]:
@@ -401,10 +464,20 @@ def _pair(parse: _Parse, old: list[dict], new: list[dict]) -> None:
 def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
     """Numbers before a task ("two juices"), an item or an unknown thing, and "for two"."""
     labels = parse.labels
+    fractions = [lab for lab in labels if lab.kind == "filler" and lab.value == FRACTION]
+    if fractions:  # "half a cup of X", "one and a half X": no count the catalogue says
+        parse.doubts.append("a fraction of a count: " + " ".join(parse.toks[fractions[0].start:fractions[0].end]))
     for i, lab in enumerate(labels):
         if lab.kind != "qty" or lab.used:
             continue
         target = direct = next_label(labels, i)
+        item = _counted_in_units(parse, i, target)
+        if item is not None and target is not None:  # "two slices of ham": two of the item, not the task twice
+            lab.used = True
+            text = " ".join(parse.toks[target.start:target.end])
+            parse.quantities.append({"value": lab.value, "of": "item", "ref": item, "text": text})
+            parse.changes.append({"op": "add", "item": item, "count": lab.value})
+            continue
         if i and labels[i - 1].word == "for" and mentions:  # "tea for two"
             target = next(lab for lab in labels if lab.kind == "task")
         if target is None or target.kind not in ("task", "item", "unknown"):
@@ -426,6 +499,20 @@ def _counts(parse: _Parse, mentions: list[TaskMention], lex: Lexicon) -> None:
                                      "text": " ".join(parse.toks[target.start:target.end])})
 
 
+def _counted_in_units(parse: _Parse, i: int, target: Label | None) -> str | None:
+    """The item a count at label ``i`` counts in units ("two slices of ham", "three strips of ham") where
+    what follows "of" is a task's name that is also that item's name: that item, not the task so many times."""
+    if target is None or target.kind != "task":
+        return None
+    labels = parse.labels
+    t = labels.index(target)
+    if not any(stem(labels[k].word) in COUNT_UNITS and labels[k + 1].word == "of" for k in range(i + 1, t - 1)):
+        return None
+    words = tuple(stem(w) for w in parse.toks[target.start:target.end] if w not in GLUE)
+    items = {p.ref for p in parse.lex.item_phrases if p.content == words}
+    return items.pop() if len(items) == 1 else None
+
+
 def _request_frames(parse: _Parse) -> None:
     """Unknown things asked for: "make me a kite", "mow the lawn", "a kite please"."""
     labels = parse.labels
@@ -438,6 +525,9 @@ def _request_frames(parse: _Parse) -> None:
             continue  # "we have finished eating": a tense, not a request to have something
         if lab.kind == "verb" and lab.word in ("do", "does", "did") and nxt in ("you", "i", "we", "they", "he", "she"):
             continue  # "what do you think matters most?": asks a question, not to do something
+        # verb: the verb the request said, "make" for one that orders or wishes ("I'll take a kite", "I'd like
+        # a kite"), None for none ("a kite please"; a word of talk heard as one: "sorry, the ...")
+        verb: str | None
         if lab.kind == "verb":
             ordering = any(labels[k].word in ("i", "we") for k in range(max(0, i - 2), i))  # "I'll take a kite"
             verb = lab.word if (lab.word in DOING_VERBS and not ordering) or stem(lab.word) in parse.lex.verbs \
@@ -445,12 +535,12 @@ def _request_frames(parse: _Parse) -> None:
             first = i + 1
         elif nxt in DETERMINERS | {"me", "us"} and parse.toks[0] not in WH | AUX_QUESTION:
             # an imperative: "mow the lawn" (not "is it going to rain this afternoon?")
-            verb, first = lab.word, i + 1
+            verb, first = _said_verb(lab), i + 1
         elif nxt in PARTICLES and i + 2 < len(labels) and labels[i + 2].word in DETERMINERS \
                 and parse.toks[0] not in WH | AUX_QUESTION:  # "clean out the shed", "pick up the kite"
-            verb, first = f"{lab.word} {nxt}", i + 2
+            verb, first = _said_verb(lab) and f"{lab.word} {nxt}", i + 2
         elif lab.kind == "unknown" and (nxt == "please" or any(labels[k].word in ARTICLES for k in range(i))):
-            verb, first = "make", i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)"
+            verb, first = None, i - (i > 0 and labels[i - 1].word in DETERMINERS)  # "a kite (please)": no verb
         else:
             continue
         while first < len(labels) and labels[first].word in ("me", "us", "you", "myself"):
@@ -479,6 +569,8 @@ def _request_frames(parse: _Parse) -> None:
                        and chunk[k + 1].word in DETERMINERS), len(chunk))
             chunk = chunk[:at]  # "the windows in the living room": the windows, and where they are
             thing = asked_thing(chunk, parse.toks, parse.lex)
+            if thing and str(thing.get("doubt", "")).startswith(NO_NUMBER):
+                parse.doubts.append(thing["doubt"])  # "a few slices of X": no thing lacking, and no count
             if not (thing and "unknown" in thing):
                 break
             asked.append((chunk, thing))
@@ -489,6 +581,12 @@ def _request_frames(parse: _Parse) -> None:
             parse.things([chunk for chunk, _ in asked], asked=True)
             parse.unknown.append({"text": " and ".join(t["unknown"] for _, t in asked), "slot": "request",
                                   "verb": verb, "phrase": " and ".join(t["phrase"] for _, t in asked)})
+
+
+def _said_verb(lab: Label) -> str | None:
+    """The word opening an imperative ("mow the lawn", "repaint the walls") as its verb, or None where it is a
+    word of talk ("sorry, the ..."): no verb."""
+    return None if lab.word in CHATTER else lab.word
 
 
 # request verbs that may ask for a known thing ("the bins are full, can you do them?"); "fix" asks to mend one
@@ -532,9 +630,7 @@ def _lone_word(chunk: list[Label], thing: dict) -> bool:
 def _leftovers(parse: _Parse, mentions: list[TaskMention]) -> tuple[list[str], list[str]]:
     """Items inside or after a task name become additions; head words give candidates; the rest is stray."""
     labels, lex = parse.labels, parse.lex
-    heads: dict[str, list[str]] = {}
-    for p in lex.task_phrases:
-        heads.setdefault(p.head, []).append(p.ref)
+    heads = lex.heads
     stray, named = [], []
     said = _statements(labels)
     if not mentions and not any(lab.kind == "verb" for i, lab in enumerate(labels) if i not in said):

@@ -29,6 +29,19 @@ FILLER = {
 # (stemmed) unless the domain names them as an item.
 MEASURES = {"slice", "portion", "serving", "piece", "helping", "strip", "scoop", "wedge", "cube", "fillet", "spoon",
             "spoonful", "teaspoon", "tablespoon", "pump", "splash", "dash", "pinch", "handful", "dollop", "knob"}
+# Nouns a count may stand before to count what follows "of" in these units ("two slices of ham", "three
+# glasses of lemonade", "a couple of shots of vanilla"): the count is of that item, never of the task (read only
+# before "of", so "a cup" or "two shots" alone keep whatever else they name in a domain).
+# A measure of no set size ("a drop of", "two drizzles of") is none: it names the item (``labels._measured``).
+COUNT_UNITS = MEASURES | {"cup", "glass", "shot", "round", "bowl", "dish", "mug", "rasher", "bottle", "jar",
+                          "sachet", "bag", "pack", "packet", "sheet", "stick", "bunch", "clove", "sprig", "dose",
+                          "tray", "basket", "pile", "stack"}
+# Fractions of a count ("half a cup of X", "one and a half X"): an amount no count of the catalogue says, so
+# grounding names the thing and is unsure how much (never a scaling of the whole task).
+FRACTIONS = {"half": 0.5, "quarter": 0.25}
+# Counts that say no number ("a few slices", "several kites"): how many is left to ask, never guessed (a
+# few may be two or five), and the word is no thing asked for.
+VAGUE_COUNTS = {"few", "several", "numerous"}
 # Units a number may measure in rather than count ("100 bar", "ten minutes"); a domain adds its parameters' own.
 MEASURE_UNITS = {"second", "sec", "minute", "min", "hour", "degree", "percent", "bar", "psi", "metre", "meter",
                  "centimetre", "centimeter", "cm", "mm", "kilogram", "kg", "gram", "litre", "liter", "ml", "watt",

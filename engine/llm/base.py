@@ -37,7 +37,7 @@ def seconds_left() -> float | None:
 
 class LLMError(EngineError):
     """An LLM call that gave no usable answer. ``kind``: provider, timeout, unparseable, budget,
-    no_logprobs."""
+    no_logprobs, context (the prompt cannot fit the model's context; found before the call)."""
 
     def __init__(self, kind: str, message: str):
         self.kind = kind

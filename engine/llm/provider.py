@@ -81,6 +81,7 @@ class LiteLLM(Backend):
         if schema is not None:
             kwargs["response_format"] = {"type": "json_schema",
                                          "json_schema": {"name": "answer", "schema": schema, "strict": False}}
+        self._check_fits(node, messages, max_tokens)
         left = seconds_left()
         seconds = self.timeout if left is None else max(0.0, min(self.timeout, left))
         deadline = time.monotonic() + seconds
@@ -100,6 +101,49 @@ class LiteLLM(Backend):
             wait=lambda state: min(0.25 * 2 ** (state.attempt_number - 1),
                                    max(deadline - time.monotonic() - MIN_ATTEMPT_SECONDS, 0.0)))
         return retrying(attempt)
+
+    def context_window(self) -> tuple[int | None, str]:
+        """The model's context in tokens (None when unknown) and what sets it."""
+        if self.model.startswith("embedded/"):
+            from .embedded import N_CTX
+
+            return N_CTX, "BT_ACTION_N_CTX (default 4096; each doubling costs the embedded model about twice the " \
+                          "memory of its KV cache and slower calls)"
+        if os.environ.get("BT_ACTION_N_CTX"):
+            return int(os.environ["BT_ACTION_N_CTX"]), "BT_ACTION_N_CTX"
+        try:
+            info = import_litellm().get_model_info(self.model)
+        except Exception:  # litellm knows no such model: nothing to check against
+            return None, "BT_ACTION_N_CTX"
+        tokens = info.get("max_input_tokens") or info.get("max_tokens")
+        return (int(tokens) if isinstance(tokens, int) and tokens > 0 else None), \
+            "the provider's model card (BT_ACTION_N_CTX overrides it)"
+
+    def count_tokens(self, messages: list[dict[str, str]]) -> int:
+        """The prompt's length in the model's tokens (the embedded model's own tokenizer; litellm's counter
+        for the others, which falls back to an estimate)."""
+        if self.model.startswith("embedded/"):
+            from .embedded import load
+
+            llm = load(self.model.split("/", 1)[1])
+            text = "".join(f"<|im_start|>{m['role']}\n{m['content']}<|im_end|>\n" for m in messages)
+            return len(llm.tokenize(text.encode("utf-8", errors="replace"), add_bos=False, special=True)) + 3
+        try:
+            return int(import_litellm().token_counter(model=self.model, messages=messages))
+        except Exception:  # no tokenizer for this model: about four characters a token
+            return sum(len(m.get("content", "")) for m in messages) // 4 + 4 * len(messages)
+
+    def _check_fits(self, node: str, messages: list[dict[str, str]], max_tokens: int) -> None:
+        """``LLMError("context")`` before the call when the prompt and the answer cannot fit the context."""
+        window, setting = self.context_window()
+        if window is None:
+            return
+        used = self.count_tokens(messages)
+        if used + max_tokens > window:
+            raise LLMError("context", f"the prompt of {node} is {used} tokens and its answer may take {max_tokens}, "
+                                      f"but {self.model} reads at most {window}; set a larger context with "
+                                      f"{setting}, or shorten the tree's prompts (the catalogue part is bounded "
+                                      f"by the shortlist)")
 
     def _error(self, exc: Exception, seconds: float) -> LLMError:
         """The failure as an ``LLMError`` naming its real cause."""

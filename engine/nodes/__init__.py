@@ -8,11 +8,12 @@ from .dialogue import AwaitUser, Confirm, Say, SinglePrompt
 from .editing import ComposePlan, PlanEdit
 from .grounding import AsksAnew, CatalogueGuard, GroundingAccounts, GroundRequest, ReviseProposal
 from .llm import LLMCheck, LLMChoice, LLMJson, LLMText
+from .parameters import FillParameters
 from .planning import Execute, KnowNo, Shortlist, ValidatePlan
 
 LEAVES = (LLMCheck, LLMChoice, LLMText, LLMJson, Say, AwaitUser, Confirm, SinglePrompt, KnowNo, ValidatePlan,
           Execute, GroundRequest, CatalogueGuard, PlanEdit, ComposePlan, Shortlist,
-          GroundingAccounts, ReviseProposal, AsksAnew)
+          GroundingAccounts, ReviseProposal, AsksAnew, FillParameters)
 
 
 def _subtree(spec, children, context):

@@ -10,6 +10,7 @@ from ..domain.plan import edit_schema, plan_schema
 from ..llm.base import LLMError
 from ..registry import Port
 from ..runtime import textguard
+from ..runtime.retrieval import option_labels
 from .base import PROMPT, EngineBehaviour, leaf
 
 CATEGORIES = ["clear", "ambiguous", "modification", "infeasible", "fallback"]
@@ -120,7 +121,7 @@ class LLMChoice(EngineBehaviour):
     def run(self) -> Status:
         """Write the option with the highest letter probability; SUCCESS."""
         options = self.params.get("options") or self.read("options_from") or []
-        letters = [chr(ord("A") + i) for i in range(len(options))]
+        letters = option_labels(len(options))
         listed = [{"letter": letter, "title": str(option)} for letter, option in zip(letters, options)]
         messages = self.runtime.messages(self, self.params["prompt"], {"options": listed})
         probs = self.runtime.llm.choice(self.path, messages, letters)

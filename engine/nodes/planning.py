@@ -9,14 +9,17 @@ from py_trees.common import Status
 
 from ..domain.plan import check_plan, parse_plan
 from ..grounding.decide import task_items, tasks_using
-from ..grounding.words import overlap_words, stem
+from ..grounding.values import with_values
+from ..grounding.words import stem
 from ..registry import Port
 from ..runtime.conformal import average, prediction_set
+from ..runtime.retrieval import MAX_K, option_labels, rank
 from ..runtime.scoring import UNCALIBRATED_SINGLETON
 from .base import PROMPT, EngineBehaviour, leaf
 from .dialogue import CATEGORY
 
 NONE_OF_THESE = "none of these"
+MAX_OFFERED = 4  # the most tasks one question offers (the prediction set's likeliest)
 KNOWNO_QHAT = {"type": "number", "exclusiveMinimum": 0, "maximum": 1,
                "description": "Fixed q-hat for the LLM's letter probabilities; overrides calibration and heads "
                               "(uncalibrated default 0.8)."}
@@ -27,18 +30,26 @@ def task_dict(task) -> dict:
     return {"id": task.id, "title": task.title, "description": task.description, "doing": task.doing}
 
 
-def preselect(tasks: list, text: str, top_k: int | None) -> list:
-    """All tasks, or the ``top_k`` sharing most words with the request (title and aliases count double,
-    description words once; ties keep the domain's order)."""
-    if not top_k or len(tasks) <= top_k:
-        return tasks
-    said = overlap_words(text)
+def shortlisted(node: EngineBehaviour, top_k: int | None = None) -> list:
+    """The tasks of the message's shortlist (see :mod:`engine.runtime.retrieval`), cut to the node's
+    ``top_k`` likeliest where it sets one."""
+    retrieved = node.runtime.retrieved()
+    ids = list(retrieved.tasks)
+    if top_k and len(ids) > top_k:
+        if retrieved.whole:  # the whole catalogue in its own order: keep its likeliest, in that order
+            ranked, _ = rank(node.runtime.domain, node.runtime.conversation().user_input,
+                             node.runtime.conversation().previous_robot)
+            keep = set(ranked[:top_k])
+            ids = [t for t in ids if t in keep]
+        else:
+            ids = ids[:top_k]
+    return [node.runtime.domain.tasks[t] for t in ids]
 
-    def overlap(task) -> int:
-        names = overlap_words(" ".join([task.title, *task.aliases]))
-        return 2 * len(said & names) + len(said & overlap_words(task.description))
 
-    return sorted(tasks, key=overlap, reverse=True)[:top_k]
+def shortlist_note(node: EngineBehaviour) -> str:
+    """What the trace says of the message's shortlist: its size, the catalogue's, how it was ranked."""
+    retrieved = node.runtime.retrieved()
+    return "every task" if retrieved.whole else f"{len(retrieved.tasks)} of {retrieved.total} ({retrieved.source})"
 
 
 def option_orders(tasks: list, seed_text: str, permutations: int) -> list[list]:
@@ -53,7 +64,7 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
     runs = []
     for order in option_orders(tasks, runtime.conversation().user_input, permutations):
         options = [task_dict(t) for t in order] + [{"id": None, "title": NONE_OF_THESE, "description": ""}]
-        letters = [chr(ord("A") + i) for i in range(len(options))]
+        letters = option_labels(len(options))
         listed = [{"letter": letter, **option} for letter, option in zip(letters, options)]
         probs = runtime.llm.choice(node.path, runtime.messages(node, node.params["prompt"], {"options": listed}),
                                    letters)
@@ -70,9 +81,10 @@ def option_runs(node: EngineBehaviour, tasks: list, permutations: int) -> list[d
               "permutations": {"type": "integer", "minimum": 1, "maximum": 5,
                                "description": "Average the option probabilities over this many option orders "
                                               "(one LLM call each; default: as calibrated, else 1)."},
-              "top_k": {"type": "integer", "minimum": 2, "maximum": 25,
-                        "description": "Offer at most this many tasks, pre-selected by word overlap with "
-                                       "the request (default: all known tasks)."}},
+              "top_k": {"type": "integer", "minimum": 2, "maximum": MAX_K,
+                        "description": "Offer the model at most this many of the message's shortlist (the "
+                                       "likeliest tasks by encoder similarity and grounding; default: the "
+                                       "whole shortlist, whose size calibration fits)."}},
       required=("prompt",), prompt_params=("prompt",), template_vars=("options",),
       ports=(Port("task", "out", "The single task chosen.", "task"),
              Port("candidates", "out", "Tasks in the prediction set when it is not a singleton.", "candidates")),
@@ -90,11 +102,12 @@ class KnowNo(EngineBehaviour):
             # an uncalibrated model's weak favourite is no reason to act: ask among its top options instead
             chosen = sorted(probs, key=probs.get, reverse=True)[:3]
             source += f", no singleton below P {UNCALIBRATED_SINGLETON}"
-        real = [task_dict(domain.tasks[t]) for t in chosen if t is not None]
+        likeliest = set(sorted((t for t in chosen if t is not None), key=probs.get, reverse=True)[:MAX_OFFERED])
+        real = [task_dict(domain.tasks[t]) for t in chosen if t in likeliest]  # an offer names at most four
         title = {t.id: t.title for t in domain.tasks.values()}
         runtime.note(self, probs={title.get(k, NONE_OF_THESE): round(v, 4) for k, v in probs.items()},
                      qhat=round(qhat, 4), qhat_source=source, scorer=scorer, permutations=permutations,
-                     prediction_set=[title.get(k, NONE_OF_THESE) for k in chosen])
+                     prediction_set=[title.get(k, NONE_OF_THESE) for k in chosen], shortlist=shortlist_note(self))
         if len(chosen) == 1 and real:
             self.write("task", real[0])
             self.write("candidates", [])
@@ -107,12 +120,12 @@ def task_probabilities(node: EngineBehaviour, top_k: int | None):
     """P(option) for the known tasks (and None), by whichever scorer decides: (probs, q-hat, scorer, source,
     option orders asked)."""
     runtime = node.runtime
-    tasks = list(runtime.domain.tasks.values())
+    tasks = shortlisted(node)
     by_similarity = runtime.scorers.options(node, runtime, tasks)
     if by_similarity is not None:
         probs, qhat, scorer, source = by_similarity
         return probs, qhat, scorer, source, 0
-    tasks = preselect(tasks, runtime.conversation().user_input, top_k)
+    tasks = shortlisted(node, top_k)
     qhat, source, permutations = runtime.qhat(node)
     return average(option_runs(node, tasks, permutations)), qhat, "llm", source, permutations
 
@@ -155,7 +168,7 @@ class Shortlist(EngineBehaviour):
         chosen += [t for t in ranked if t not in chosen][:max(0, least - len(chosen))]
         self.write("candidates", [task_dict(domain.tasks[t]) for t in chosen])
         self.runtime.note(self, scorer=scorer, qhat_source=source,
-                          shortlist=[domain.tasks[t].title for t in chosen])
+                          shortlist=[domain.tasks[t].title for t in chosen], retrieved=shortlist_note(self))
         return Status.SUCCESS
 
 
@@ -223,7 +236,10 @@ class ValidatePlan(EngineBehaviour):
       "Hand a known task or a validated plan to the robot's executor; the task is done.",
       params={"category": CATEGORY},
       ports=(Port("task", "in", "Key of a known task id to run.", None),
-             Port("plan", "in", "Key of a validated plan to run.", None)))
+             Port("plan", "in", "Key of a validated plan to run.", None),
+             Port("bound", "in", "Key of the task's bound parameter values (written by fill_parameters); the "
+                                  "task's when `task` is not given. Without it a task runs with its defaults.",
+                  None)))
 class Execute(EngineBehaviour):
     """``execute``: hand a known task or a validated plan to the executor."""
     def run(self) -> Status:
@@ -231,15 +247,21 @@ class Execute(EngineBehaviour):
         domain = self.runtime.domain
         task_value = self.read("task") if "task" in self.params else None
         plan_value = self.read("plan") if "plan" in self.params else None
+        bound = self.read("bound") if "bound" in self.params else None
+        bound = bound if isinstance(bound, dict) else {}
+        task_value = task_value or (bound.get("task") if "task" not in self.params else None)
         task = domain.tasks.get(task_value["id"] if isinstance(task_value, dict) else task_value) \
             if task_value else None
         plan = parse_plan(plan_value) if plan_value else None
         if task is None and plan is None:
             self.runtime.note(self, error="nothing to execute")
             return Status.FAILURE
-        if not self.runtime.execute(self, plan, task, self.params.get("category")):
+        values = dict(bound.get("values") or {}) if task is not None and bound.get("task") == task.id else None
+        if not self.runtime.execute(self, plan, task, self.params.get("category"), params=values):
             return Status.FAILURE  # refused (not what the user was shown, or not valid): the robot said why
         what = task.title if task else ((plan.title if plan else None) or "the new plan")
+        if task is not None and task.params and plan is None:
+            what += f" ({with_values(task, task.complete(values))})"
         doing = task.doing if task is not None else \
             any(t.doing and what.startswith(t.title + " ") for t in domain.tasks.values()) or \
             any(f"{what} ".startswith(a.replace("_", " ") + " ") for a in domain.actions)  # "tidy ... without X"

@@ -273,6 +273,12 @@ def check_examples(doc: Any, domain: Any) -> list[ConfigError]:
         if task is not None and task not in domain.tasks:
             errors.append(doc.error(f"/examples/{index}/task", f"unknown task '{task}'",
                                     did_you_mean(task, domain.tasks)))
+        for name, message, hint in domain.tasks[task].value_problems(raw.get("params") or {}) \
+                if task in domain.tasks else []:
+            errors.append(doc.error(f"/examples/{index}/params/{name}", message, hint))
+        if raw.get("params") and task is None:
+            errors.append(doc.error(f"/examples/{index}/params", "'params' are the values of a task's parameters, "
+                                    "but this example names no task", "add `task:`, or remove 'params'", key=True))
         errors += [doc.error(f"/examples/{index}/fits/{k}", f"unknown task '{t}'", did_you_mean(t, domain.tasks))
                    for k, t in enumerate(raw.get("fits", ())) if t not in domain.tasks]
         if raw.get("fits") and raw.get("category", "ambiguous") != "ambiguous":

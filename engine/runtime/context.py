@@ -11,9 +11,11 @@ from typing import Any, Protocol
 from ..config.prompts import PromptSet, render
 from ..config.spec import TreeSpec
 from ..domain import Domain, Task
+from ..domain.catalogue import template_view
 from ..domain.plan import Plan, check_plan
 from ..llm.base import Gateway
 from .calibration_data import Attached
+from .retrieval import CLOSEST, LISTED, Retrieved, retrieve
 from .scoring import Scorers
 
 log = logging.getLogger("bt_action")
@@ -44,6 +46,7 @@ class Turn:
     category: str | None = None
     plan: Plan | None = None
     task: Task | None = None
+    params: dict[str, Any] | None = None  # the executed task's parameter values (a task with parameters)
     proposal: Plan | None = None  # the last plan checked this turn (proposed, or refused by the checker)
     proposal_problems: list[str] = field(default_factory=list)
     proposal_said_from: int = 0  # how many messages were said before the proposal was checked
@@ -127,6 +130,8 @@ class Runtime:
         self.executor: Executor = owner.executor
         self.turn = Turn()
         self.shown: list[str] | None = None  # the steps of the plan the user was shown and may now accept
+        self._retrieved: tuple[tuple, Retrieved] | None = None  # (message, robot's message before) -> shortlist
+        self._view: dict[str, Any] | None = None
 
     def variables(self, node: Any, extra: dict[str, Any] | None = None) -> dict[str, Any]:
         """Template variables: history, user_input, previous_robot, domain, every blackboard key, and the node's
@@ -134,10 +139,31 @@ class Runtime:
         owner = self._owner
         values = {"history": history_text(owner.history), "user_input": owner.last_user_input,
                   "previous_robot": self.conversation().previous_robot or "",
-                  "domain": owner.domain_context, **owner.blackboard_values()}
+                  "domain": self.domain_view(), **owner.blackboard_values()}
         values.update({name: None for name in node.manifest.template_vars})
         values.update(extra or {})
         return values
+
+    def retrieved(self) -> Retrieved:
+        """The shortlist of the user's latest message: the tasks prompts, KNOWNO and offers work on (once per
+        message)."""
+        conversation = self.conversation()
+        key = (conversation.user_input, conversation.previous_robot)
+        if self._retrieved is None or self._retrieved[0] != key:
+            heads = self.scorers.heads
+            k = heads.shortlist.get("k") if heads is not None and heads.shortlist and not heads.is_prior else None
+            self._retrieved = (key, retrieve(self.domain, conversation.user_input, conversation.previous_robot, k))
+            self._view = None
+        return self._retrieved[1]
+
+    def domain_view(self) -> dict[str, Any]:
+        """``domain`` as templates see it for this message: the catalogue cut to its shortlist (see
+        :func:`engine.domain.catalogue.template_view`)."""
+        retrieved = self.retrieved()
+        if self._view is None:
+            self._view = template_view(self.domain, self._owner.domain_context, retrieved.tasks, listed=LISTED,
+                                       closest=CLOSEST)
+        return self._view
 
     def messages(self, node: Any, prompt: str, extra: dict[str, Any] | None = None) -> list[dict[str, str]]:
         """The chat messages of ``prompt``, rendered with the node's variables."""
@@ -158,17 +184,24 @@ class Runtime:
             self.turn.category = category
 
     def execute(self, node: Any, plan: Plan | None, task: Task | None, category: str | None, *,
-                confirmed: bool = True) -> bool:
+                confirmed: bool = True, params: dict[str, Any] | None = None) -> bool:
         """Hand a known task or a plan to the executor (the conversation's task is then done); return whether
         it ran. The last line of defence: whatever a tree or a model did, the executor gets only what
         passes ``check_plan`` against the domain, and a plan (not a known task) only if it is the one the
         user was shown in an earlier turn (``confirmed=False``: the paper's baseline, which runs the plan
-        in its own reply). Anything else is refused: the robot says so and the turn's notes record why."""
+        in its own reply). Anything else is refused: the robot says so and the turn's notes record why.
+        A known task runs its steps bound to ``params`` (each parameter not given at its default)."""
         problems = [] if plan is None or not confirmed or list(plan.steps) == self.shown else \
             ["it is not the plan the user was shown"]
+        values = None
         if plan is None:
             assert task is not None, "execute needs a plan or a task"
-            plan = Plan([s.text for s in task.steps], task.title)
+            try:
+                values = task.complete(params) if task.params else None
+                plan = Plan([s.text for s in task.bind(params)], task.title)
+            except ValueError as exc:
+                problems.append(str(exc))
+                plan = Plan([s.text for s in task.steps], task.title)
         problems += check_plan(plan, self.domain).messages()
         if problems:
             self.say("I checked those steps again before starting, and I will not do them: " + problems[0] + ".")
@@ -177,9 +210,10 @@ class Runtime:
         self.executor.execute(plan, task, self.domain)
         self.shown = None
         self.turn.plan, self.turn.task, self.turn.done = plan, task, True
+        self.turn.params = values
         if category:
             self.turn.category = category
-        self.note(node, executed=task.id if task else plan.title or "plan")
+        self.note(node, executed=task.id if task else plan.title or "plan", **({"params": values} if values else {}))
         return True
 
     def propose(self, plan: Plan | None, problems: list[str]) -> None:

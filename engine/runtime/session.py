@@ -36,6 +36,7 @@ ERROR_REPLY = {
     "provider": "Sorry, I can't reach my language model right now. Could you try again in a moment?",
     "unparseable": "Sorry, I got confused. Could you say that again, maybe in other words?",
     "budget": "Sorry, that took me too long to work out. Could you say it more simply?",
+    "context": "Sorry, that is more than I can think about at once. Could you ask for one thing, more simply?",
 }
 NO_MATCH_REPLY = "Sorry, I didn't understand that. What would you like me to do?"
 
@@ -57,6 +58,7 @@ class Reply:
         proposal: the last plan the tree checked this turn (paper's JSON), executed or not.
         proposal_problems: what the checker found wrong with it (empty when valid).
         wall_seconds: how long the turn took in all.
+        params: the executed known task's parameter values (None when it has no parameters or none ran).
     """
 
     text: str
@@ -71,6 +73,7 @@ class Reply:
     proposal: dict | None = None
     proposal_problems: list[str] = field(default_factory=list)
     wall_seconds: float = 0.0
+    params: dict[str, Any] | None = None
 
     @property
     def llm_calls(self) -> int:
@@ -92,7 +95,8 @@ class Reply:
         return {"text": self.text, "category": self.category, "plan": self.plan, "task": self.task,
                 "done": self.done, "error": self.error, "proposal": self.proposal,
                 "proposal_problems": self.proposal_problems, "llm_calls": self.llm_calls, "tokens": self.tokens,
-                "llm_seconds": round(self.seconds, 3), "trace": self.trace, "notes": self.notes}
+                "llm_seconds": round(self.seconds, 3), "trace": self.trace, "notes": self.notes,
+                **({"params": self.params} if self.params else {})}
 
 
 def resolve_tree(tree: str | Path) -> Path:
@@ -298,7 +302,7 @@ class Session:
         reply = Reply(" ".join(turn.said), turn.category, turn.plan.as_json() if turn.plan else None,
                       turn.task.id if turn.task else None, turn.done, trace, turn.notes,
                       list(self.gateway.calls), error, turn.proposal.as_json() if turn.proposal else None,
-                      turn.proposal_problems, time.perf_counter() - started)
+                      turn.proposal_problems, time.perf_counter() - started, turn.params)
         self.transcript.write("turn", reply=reply.as_dict(), calls=[c.as_dict() for c in reply.calls])
         return reply
 

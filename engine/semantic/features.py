@@ -38,7 +38,7 @@ SCALARS = ("sim_best", "sim_margin", "sim_top3", "sim_previous", "tasks_named", 
 
 def task_text(task: Task) -> str:
     """What a task is called and does, as one sentence for the encoder."""
-    return " ".join([task.title, task.description, *task.aliases]).replace("_", " ")
+    return " ".join([task.title, task.description, *task.aliases, *task.param_items]).replace("_", " ")
 
 
 class DomainTexts:

@@ -72,11 +72,13 @@ class FitReport:
     nodes: dict[str, dict[str, Any]] = field(default_factory=dict)
     knowno: dict[str, dict[str, Any]] = field(default_factory=dict)
     oof: dict[str, dict[str, float]] = field(default_factory=dict)  # prompt -> example id -> OOF P(yes)
+    warnings: list[str] = field(default_factory=list)  # kinds of example the data lacks, and what was done
 
     def text(self) -> str:
         """The report as a table for the terminal."""
         h = self.heads
-        lines = [f"heads for {', '.join(h.trained_on)} (encoder {h.encoder}, {len(h.features)} features, "
+        lines = [f"warning: {w}" for w in self.warnings]
+        lines += [f"heads for {', '.join(h.trained_on)} (encoder {h.encoder}, {len(h.features)} features, "
                  f"seed {h.seed}; out-of-fold figures)",
                  "  yes/no node             n    tau    acc@tau  AUC   95% CI        signal"]
         for prompt, node in h.nodes.items():
@@ -84,6 +86,9 @@ class FitReport:
             auc = f"{node.auc:.2f}" if node.auc is not None else "-"
             lines.append(f"  {prompt:<22} {node.n:>4}  {node.threshold:.3f}  {node.accuracy or 0:>7.2f}  {auc:>4}  "
                          f"{ci:<12}  {'informative' if node.informative else 'UNINFORMATIVE'}")
+        if h.shortlist:
+            lines.append(f"  shortlist: k {h.shortlist['k']} (recall {h.shortlist['recall']:.2f} on {h.shortlist['n']} "
+                         f"requests naming their task; a catalogue of at most 12 tasks is shown whole)")
         for prompt, k in h.knowno.items():
             lines.append(f"  KNOWNO {prompt}: q-hat {k.qhat:.3f}, held-out coverage {k.coverage:.2f}, set size "
                          f"{k.set_size:.2f} (clear requests {k.clear_set_size:.2f}), help rate {k.help_rate:.2f}, "
@@ -132,16 +137,42 @@ def fit_heads(tree: Any, domains: list[Domain], *, epsilon: float = 0.15, seed: 
             rows = [s for s in data if scorer.usable(target, s.example) and target.label(s.example) is not None]
             y = np.array([bool(target.label(s.example)) for s in rows])
             if len(rows) < 6 or len(set(y)) < 2:
+                report.warnings.append(_missing(target.prompt, rows, y))
                 continue
             x = _features(rows)
             oof = cross_fit(x, y, "scalars", seed=seed)
             heads.nodes[target.prompt] = _node_head(x, y, oof, threshold_range or THRESHOLD_RANGE)
             report.oof[target.prompt] = {s.example.id: float(p) for s, p in zip(rows, oof)}
         else:
-            fitted = _knowno(data, encoder, epsilon, seed, own if own_prototypes is None else own_prototypes)
+            fitted = _knowno(data, encoder, epsilon, seed, own if own_prototypes is None else own_prototypes,
+                             report.warnings)
             if fitted:
                 heads.knowno[target.prompt] = fitted
+    if own:
+        heads.shortlist = shortlist_size(domains[0], [s for s in data if not s.example.id.startswith(SMALL_TALK_ID)])
     return report
+
+
+def shortlist_size(domain: Domain, data: list[Sample]) -> dict[str, Any]:
+    """The retrieval's k for ``domain``: the smallest whose recall on the calibration requests that name their
+    task is at least :data:`~engine.runtime.retrieval.RECALL` (the ranking fits nothing on them)."""
+    from ..runtime.retrieval import fit_k
+
+    requests = [(s.example.user, situation(s.example).previous, str(true_option(s.example))) for s in data
+                if true_option(s.example) not in (None, NONE) and true_option(s.example) in domain.tasks]
+    k, recall, n = fit_k(domain, requests)
+    return {"k": k, "recall": recall, "n": n}
+
+
+def _missing(prompt: str, rows: list[Sample], y: np.ndarray) -> str:
+    """Why the yes/no node ``prompt`` got no head: too few examples, or examples of one answer only."""
+    if len(rows) < 6:
+        return f"{prompt}: only {len(rows)} calibration examples say its answer (6 needed): no head fitted, " \
+               f"the cross-domain prior or the model decides it"
+    answer = "yes" if bool(y[0]) else "no"
+    return f"{prompt}: every one of its {len(rows)} calibration examples answers {answer}: no head fitted " \
+           f"(add examples whose answer is {'no' if answer == 'yes' else 'yes'}); the cross-domain prior or " \
+           f"the model decides it"
 
 
 def _folder(domain: Domain) -> Path:
@@ -206,10 +237,20 @@ def _beta(sims: list[np.ndarray], truth: list[int]) -> float:
     return max(BETAS, key=total)
 
 
-def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own: bool) -> KnownoHead | None:
+def _knowno(data: list[Sample], encoder: Encoder, epsilon: float, seed: int, own: bool,
+            warnings: list[str]) -> KnownoHead | None:
     # KNOWNO's coverage and q-hat are the domain's own requests' (small talk would make both look better)
     rows = [s for s in data if true_option(s.example) is not None and not s.example.id.startswith(SMALL_TALK_ID)]
-    if len(rows) < 10:
+    if not any(true_option(s.example) == NONE for s in rows):
+        # no request of the domain means none of its tasks: its 'none of these' learns from the small talk
+        rows += [s for s in data if s.example.id.startswith(SMALL_TALK_ID) and true_option(s.example) == NONE]
+        warnings.append("no calibration example's answer is 'none of these' (an infeasible or fallback request "
+                        "without a task): KNOWNO's 'none of these' is fitted on the shipped small talk only, and "
+                        "its coverage counts those messages too; add infeasible examples")
+    if not any(true_option(s.example) not in (None, NONE) for s in rows) or len(rows) < 10:
+        warnings.append(f"KNOWNO: only {sum(true_option(s.example) not in (None, NONE) for s in rows)} calibration "
+                        f"examples name their task ({len(rows)} usable, 10 needed): no KNOWNO model fitted, "
+                        f"the cross-domain prior decides")
         return None
     is_none = np.array([true_option(s.example) == NONE for s in rows])
     oof: list[tuple[dict, str | None, str | None]] = []  # (probs, true option, category)

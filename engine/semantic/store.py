@@ -96,6 +96,7 @@ class HeadSet:
     knowno: dict[str, KnownoHead] = field(default_factory=dict)
     seed: int = 0
     path: Path | None = None
+    shortlist: dict[str, Any] = field(default_factory=dict)  # k, recall, n: the retrieval's fitted size
 
     @property
     def is_prior(self) -> bool:
@@ -107,7 +108,8 @@ class HeadSet:
         data = {"encoder": self.encoder, "trained_on": self.trained_on, "data_hash": self.data_hash,
                 "date": self.date, "seed": self.seed, "features": self.features,
                 "nodes": {k: v.as_dict() for k, v in self.nodes.items()},
-                "knowno": {k: v.as_dict() for k, v in self.knowno.items()}}
+                "knowno": {k: v.as_dict() for k, v in self.knowno.items()},
+                **({"shortlist": self.shortlist} if self.shortlist else {})}
         path.parent.mkdir(parents=True, exist_ok=True)
         header = f"# Fitted by `{command}`; do not edit by hand.\n"
         path.write_text(header + yaml.safe_dump(data, sort_keys=False, width=110, default_flow_style=None),
@@ -130,7 +132,7 @@ class HeadSet:
                         str(data["date"]), features,
                         {str(k): NodeHead.from_dict(v) for k, v in (data.get("nodes") or {}).items()},
                         {str(k): KnownoHead.from_dict(v) for k, v in (data.get("knowno") or {}).items()},
-                        int(data.get("seed", 0)), path)
+                        int(data.get("seed", 0)), path, _shortlist(data.get("shortlist")))
         except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError,
                 AttributeError) as exc:
             raise ValueError(f"{path}: invalid heads file ({type(exc).__name__}: {exc})") from exc
@@ -143,6 +145,17 @@ class HeadSet:
     def uses_neighbours(self) -> bool:
         """Whether the features end with the neighbour features."""
         return self.features[-len(NEIGHBOURS):] == list(NEIGHBOURS)
+
+
+def _shortlist(data: Any) -> dict[str, Any]:
+    """The fitted shortlist size from plain data: ``k`` a whole number from 1 to 1000, ``recall`` a
+    probability, ``n`` a count; ValueError otherwise."""
+    if data is None:
+        return {}
+    if not isinstance(data, dict) or isinstance(data.get("k"), bool) or not isinstance(data.get("k"), int) \
+            or not 1 <= data["k"] <= 1000:
+        raise ValueError("shortlist.k must be a whole number from 1 to 1000")
+    return {"k": data["k"], "recall": _probability(data.get("recall", 0)), "n": int(data.get("n", 0))}
 
 
 def heads_path(domain_path: Path) -> Path:

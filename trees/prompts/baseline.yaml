@@ -13,7 +13,7 @@ system: |-
   {{ domain.catalogue }}
 
   Steps of the known tasks:
-  {% for t in domain.tasks %}
+  {% for t in domain.closest %}
   - {{ t.title }}: {{ t.steps | join("; ") }}
   {% endfor %}
 

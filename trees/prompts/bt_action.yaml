@@ -490,7 +490,7 @@ prompts:
     answer: json
     user: |-
       Steps of the known tasks:
-      {% for t in domain.tasks %}
+      {% for t in domain.closest %}
       - {{ t.title }}: {{ t.steps | join("; ") }}
       {% endfor %}
 
@@ -538,7 +538,7 @@ prompts:
     answer: json
     user: |-
       Known tasks (id: what it uses):
-      {% for t in domain.tasks %}
+      {% for t in domain.closest %}
       - {{ t.id }}: {{ t.steps | join("; ") }}
       {% endfor %}
 
