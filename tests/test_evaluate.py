@@ -120,3 +120,13 @@ def test_eval_command_writes_reports_and_enforces_min_accuracy(tmp_path, capsys)
     assert [t["summary"]["tree"] for t in data["trees"]] == ["bt_action", "baseline"]
     assert (tmp_path / "report.png").read_bytes()[:4] == b"\x89PNG"
     assert main([*args, "--min-accuracy", "1.01"]) == 1
+
+
+def test_a_question_about_a_parameter_offers_its_task():
+    from engine.domain import load_domain
+    from engine.evaluation.evaluate import not_offered
+
+    hotel = load_domain("hotel")
+    asked = "Which pillow: the feather pillow, the foam pillow or the hypoallergenic pillow?"
+    assert not_offered(asked, ["bring_a_pillow"], hotel) == []
+    assert not_offered("Shall I bring extra towels?", ["bring_a_pillow"], hotel) == ["bring a pillow"]

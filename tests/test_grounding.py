@@ -36,8 +36,9 @@ def test_grounding_is_a_plain_dict_with_the_parts_found():
     assert value["tasks"][0]["task"] == FEB
     assert value["quantities"][0] == {"value": 2, "of": "task", "ref": FEB, "text": "full english breakfasts"}
     assert {"op": "more", "item": "cheese", "count": None} in value["changes"]
-    assert value["unknown"] == [{"text": "goat butter", "slot": "edit", "verb": None}]
-    assert decide(grounding, KITCHEN).reason == "I don't have goat butter"
+    # "butter" is a word of the catalogue's own names (peanut butter), so it is no misspelt "batter": a phrase
+    # mixing a known word and an unknown one, which grounding leaves to the other scorers
+    assert value["unknown"] == [] and any("goat butter" in d for d in value["doubts"])
 
 
 def test_a_domain_can_name_words_for_kinds_of_things(juice, tmp_path):
@@ -1022,3 +1023,116 @@ def test_declines_on_the_shipped_domains_keep_the_verb_said():
     assert decide(ground("I'd like a pepperoni pizza", kitchen), kitchen).reason == \
         "I don't know how to make a pepperoni pizza"  # a wish orders it: made
     assert decide(ground("Pancakes with goat cheese", kitchen), kitchen).reason == "I don't have goat cheese"
+
+
+HOTEL = load_domain("hotel")
+
+
+@pytest.mark.parametrize("text, task, values", [
+    ("I'd like a memory foam pillow, my neck is killing me.", "bring_a_pillow", {"pillow": "memory_foam_pillow"}),
+    ("A caesar salad for me, thanks.", "order_a_salad", {"salad": "caesar_salad"}),
+    ("A pot of green tea please.", "order_a_pot_of_tea", {"tea": "green_tea"}),
+    ("I need a European plug adapter.", "bring_a_plug_adapter", {"adapter": "eu_adapter"}),
+    ("set the room temperature to 22 degrees", "set_the_room_temperature", {"temperature": 22}),
+    ("book a wake-up call at seven", "book_a_wake_up_call", {"time": "seven"}),
+    ("close the curtains", "set_the_curtains", {"position": "closed"}),
+])
+def test_a_value_of_the_tasks_own_parameter_is_its_own_word(text, task, values):
+    from engine.grounding.values import read_values
+    grounding = ground(text, HOTEL)
+    decision = decide(grounding, HOTEL)
+    assert decision is not None and (decision.category, decision.task) == ("clear", task), grounding
+    assert read_values(grounding, HOTEL.tasks[task], HOTEL).values == values
+
+
+def test_the_task_named_alone_still_asks_which_value():
+    from engine.grounding.values import read_values
+    grounding = ground("bring me a pillow", HOTEL)
+    assert decide(grounding, HOTEL).task == "bring_a_pillow"
+    assert "pillow" not in read_values(grounding, HOTEL.tasks["bring_a_pillow"], HOTEL).values
+
+
+def test_a_catalogue_word_is_no_misspelling_of_another_name():
+    grounding = ground("Please give the bathroom a proper clean.", HOTEL)
+    assert "bring_a_bathrobe" not in {m.task for m in grounding.tasks} and "adult_bathrobe" not in grounding.items
+
+
+def test_a_message_trailing_off_with_or_is_never_run():
+    grounding = ground("bring a pillow um or", HOTEL)
+    assert decide(grounding, HOTEL) is None and grounding.doubts
+
+
+def test_and_the_item_as_well_adds_it():
+    barista = load_domain("barista")
+    decision = decide(ground("a latte and the oat milk as well", barista), barista)
+    assert decision.category == "modification" and decision.edit.add == ("oat_milk",) and not decision.edit.swap
+
+
+def test_a_composed_plan_keeps_the_values_said():
+    decision = decide(ground("a foam pillow and a blanket too", HOTEL), HOTEL)
+    assert decision.category == "modification" and decision.edit.then == ("bring_an_extra_blanket",)
+    assert decision.edit.swap == (("feather_pillow", "foam_pillow"),)
+
+
+@pytest.mark.parametrize("text", ["book a wake-up call for tomorrow", "wake me tomorrow"])
+def test_time_words_name_nothing_lacking(text):
+    grounding = ground(text, HOTEL)
+    assert not grounding.unknown and not grounding.doubts
+    assert decide(ground("make me a kite tomorrow", KITCHEN), KITCHEN).reason == "I don't know how to make a kite"
+
+
+@pytest.mark.parametrize("text", ["Morning Bellamy!", "good evening", "Good morning, Bellamy.", "Hi there!"])
+def test_a_message_that_only_greets_names_no_task(text):
+    from engine.grounding.decide import social
+
+    grounding = ground(text, HOTEL)  # "morning" is a word of the wake-up call's and the newspaper's names
+    assert not grounding.tasks and not grounding.partial and not grounding.heads
+    assert social(grounding, HOTEL) == ("greeting",) and decide(grounding, HOTEL) is None
+    assert ground("Morning Bellamy, a morning paper please", HOTEL).tasks  # a greeting before a request
+
+
+@pytest.mark.parametrize("text, other", [
+    ("Is the pool open late tonight?", True),  # a yes/no question about the world, whatever titles share a word
+    ("Where's a good place for dinner nearby?", True),  # "place" heard as "plate" is no task asked for
+    ("Is the bar open?", True),
+    ("Do you have a spare phone charger?", False),  # asks for a thing
+    ("Is it possible to bring more towels?", False),  # a request verb
+    ("Can you bring more towels?", False),
+])
+def test_a_yes_no_question_about_the_world_asks_for_nothing(text, other):
+    from engine.grounding.decide import asks_about_something_else
+
+    assert asks_about_something_else(ground(text, HOTEL), HOTEL) is other
+
+
+def test_a_slip_next_to_a_word_of_one_task_name_picks_that_task():
+    # "soop" is one edit from "soup" and "soap": "tomato" is a word of the soup task's soups
+    grounding = ground("could i get the tomato soop", HOTEL)
+    assert [m.task for m in grounding.tasks] == ["order_soup"] and "bring_soap" not in grounding.partial
+    assert decide(grounding, HOTEL).as_dict()["task"] == "order_soup"
+    assert {m.task for m in ground("some soop please", HOTEL).tasks} == {"order_soup", "bring_soap"}  # no context
+
+
+def test_a_value_of_one_task_with_a_count_it_takes_is_that_task():
+    grounding = ground("Two cappuccinos to room 208 please.", HOTEL)
+    assert [m.task for m in grounding.tasks] == ["order_coffee"] and not grounding.doubts
+    assert not grounding.stray and grounding.items == ("cappuccino",)  # "room 208": where, not a count or a thing
+    assert not any(q["value"] == 208 for q in grounding.quantities)
+    assert decide(grounding, HOTEL).as_dict()["category"] == "clear"
+    assert not ground("Six cappuccinos please", HOTEL).tasks  # more than the task's count takes
+
+
+def test_a_room_that_needs_attention_is_a_vague_request_not_a_thing_lacking():
+    household = load_domain("household")
+    g = ground("The living room could really use some attention.", household)
+    assert not g.unknown and decide(g, household) is None
+
+
+def test_an_item_said_after_a_task_named_in_full_is_its_edit_not_another_task():
+    """ "<task>, sparkling water instead of still": the water is the named task's, though another task brings
+    water of a kind; said alone, it asks for that task."""
+    hotel = load_domain("hotel")
+    g = ground("Top up the minibar please, sparkling water instead of still.", hotel)
+    assert [m.task for m in g.tasks] == ["restock_the_minibar"]
+    assert decide(g, hotel).edit.swap == (("still_water", "sparkling_water"),)
+    assert [m.task for m in ground("Some sparkling water, please.", hotel).tasks] == ["order_bottled_water"]

@@ -345,3 +345,18 @@ def test_plan_edit_uses_the_edit_on_the_blackboard_without_an_llm_call(tmp_path)
     reply = session.send("with cheese")
     assert reply.llm_calls == 0 and reply.done
     assert recorder.runs[0][-2:] == ["place_on_sandwich(cheese, 1)", "serve()"]
+
+
+def test_an_item_no_step_places_is_added_by_doing_the_tasks_steps_on_it_too():
+    """ "Vacuum downstairs and the bedroom as well": the steps on the task's own floor, done to the bedroom."""
+    from engine.domain import load_domain
+    from engine.domain.edit import Edit
+    from engine.domain.planner import apply_edit
+
+    household = load_domain("household")
+    plan = apply_edit(Edit("vacuum_downstairs", add=("bedroom_floor",)), household)
+    assert "vacuum_floor(bedroom_floor)" in plan.steps and "vacuum_floor(living_room_floor)" in plan.steps
+    hotel = load_domain("hotel")
+    plan = apply_edit(Edit("take_away_the_tray", add=("empty_bottles",)), hotel)
+    assert plan.steps.index("take_away(empty_bottles, 1)") < plan.steps.index("drop_off(collected_empty_bottles, 1)")
+    assert "take_away(room_service_tray, 1)" in plan.steps

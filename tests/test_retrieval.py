@@ -136,3 +136,55 @@ def test_heads_fit_on_calibration_data_without_none_of_these(tmp_path, capsys):
 
     heads = HeadSet.load(out)
     assert heads.knowno and heads.shortlist["k"] >= 1
+
+
+def test_an_answer_is_read_against_the_options_just_offered(tmp_path):
+    from engine.grounding import decide, ground
+
+    domain = load_domain(big_domain(tmp_path, 8))
+    offer = ("I found more than one thing that could fit. Which one do you mean? Option 1: deluxe pancakes with "
+             "maple syrup and berries. Option 2: pancakes with maple syrup and berries. Option 3: quick bean and "
+             "cheese quesadilla. Or would you like something else?")
+    g = ground("the second one", domain, previous=offer)
+    assert list(g.offered) == ["pancakes_with_maple_syrup_and_berries_3", "pancakes_with_maple_syrup_and_berries",
+                               "bean_and_cheese_quesadilla_2"], "each option read back by its exact title"
+    assert decide(g, domain).task == "pancakes_with_maple_syrup_and_berries"
+    assert decide(ground("the deluxe one please", domain, previous=offer), domain, lenient=True).task == \
+        "pancakes_with_maple_syrup_and_berries_3"
+    assert decide(ground("the quesadilla", domain, previous=offer), domain).task == "bean_and_cheese_quesadilla_2"
+
+
+def test_full_calibration_of_the_large_domain_fits_the_embedded_context():
+    """Every prompt calibration sends for the 146-task hotel stays well inside a 4,096-token context."""
+    import math
+
+    from engine.evaluation.fit_llm import calibrate
+    from engine.llm.base import Backend, Raw
+
+    class Logprobs(Backend):
+        model, has_logprobs = "test-logprobs", True
+
+        def __init__(self):
+            self.longest = 0
+
+        def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None):
+            self.longest = max(self.longest, sum(len(m["content"]) for m in messages))
+            if "A)" in messages[-1]["content"]:
+                return Raw("A", [{"A": math.log(0.6), "B": math.log(0.3)}])
+            return Raw("yes", [{"yes": math.log(0.7), "no": math.log(0.3)}])
+
+    backend = Logprobs()
+    result = calibrate("trees/bt_action.yaml", load_domain("hotel"), backend, epsilon=0.15)
+    assert result.calibration.nodes and result.calibration.knowno
+    assert backend.longest / 3 < 4096, "about three characters a token at the most: bounded well below the context"
+
+
+def test_the_catalogue_command_prints_the_shortlist_of_a_request(capsys):
+    from engine.cli import main
+
+    assert main(["catalogue", "--domain", "hotel", "--request", "could I get a foam pillow"]) == 0
+    out, err = capsys.readouterr()
+    assert out.startswith("Known tasks:\n1. bring a pillow:") and "of 146" in err
+    assert out.count("\n") < load_domain("hotel").catalogue().count("\n") / 3
+    assert main(["catalogue", "--domain", "kitchen"]) == 0
+    assert capsys.readouterr().out.strip() == load_domain("kitchen").catalogue()

@@ -203,7 +203,7 @@ def test_several_values_or_one_beyond_the_bounds_are_not_read(domain):
 def test_the_question(domain):
     task = domain.tasks["cook_bacon"]
     assert question(task, task.params[0]) == "Which pan: the frying pan or the grill pan?"
-    assert question(task, task.params[1], 9) == "I can do 1 to 6 slices, not 9. How many slices (1 to 6)?"
+    assert question(task, task.params[1]) == "How many slices (1 to 6)?"
 
 
 # -- in a conversation -----------------------------------------------------------------------------
@@ -227,7 +227,7 @@ def test_a_named_value_runs_bound(domain):
     reply = session.send("Could you cook bacon in the grill pan?")
     assert reply.done and reply.task == "cook_bacon" and reply.params == {"pan": "grill_pan", "slices": 2}
     assert executor.runs == [("cook_bacon", ["fetch(grill_pan)", "cook_bacon(2, grill_pan)", "serve()"])]
-    assert reply.text == "Great, I will start on cook bacon (grill pan, 2 slices) now."  # the title names no thing
+    assert reply.text == "Great, I will cook bacon (grill pan, 2 slices) now."  # cook_bacon acts: an imperative
 
 
 def test_an_open_parameter_is_asked_about_and_the_answer_runs_it(domain):
@@ -320,3 +320,90 @@ def test_a_word_of_the_tasks_own_name_names_no_value(tmp_path):
     task = domain.tasks["cook_bacon"]
     assert read_values(ground("cook bacon in a pan", domain), task, domain).values == {}  # asked, not the frying pan
     assert read_values(ground("cook bacon in a pan, the skillet", domain), task, domain).values == {"pan": "frying_pan"}
+
+
+# -- the hotel's kinds of answer (issue: parameters decided poorly) --------------------------------------------
+
+
+def _counted_domain(tmp_path, title="bring hangers"):
+    """The documented domain with a task whose count is called ``count`` ("bring hangers", 1..4)."""
+    data = yaml.safe_load(DOMAIN)
+    data["items"]["hanger"] = {"kind": "ingredient", "description": "A coat hanger.", "stock": 8}
+    data["actions"]["bring_things"] = {"description": "Fetch some things.",
+                                      "params": [{"name": "n", "type": "number", "min": 1, "max": 4}],
+                                      "consumes": {"hanger": "$n"}}
+    data["tasks"]["bring_hangers"] = {"title": title, "description": "Brings coat hangers.",
+                                      "params": [{"name": "count", "type": "number", "min": 1, "max": 4,
+                                                  "default": 2, "description": "how many"}],
+                                      "steps": ["bring_things($count)", "serve()"]}
+    (tmp_path / "domain.yaml").write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return load_domain(tmp_path)
+
+
+def test_a_count_beyond_its_bounds_is_declined_with_the_bound(tmp_path):
+    domain = _counted_domain(tmp_path)
+    task = domain.tasks["bring_hangers"]
+    assert question(task, task.params[0]) == "How many hangers (1 to 4)?"  # never "How many count"
+    session, executor = _session(domain)
+    reply = session.send("bring five hangers please")  # within the domain's limit of 6
+    assert reply.category == "infeasible" and not reply.done and executor.runs == []
+    assert reply.text == "I'm sorry, but I can't do that. 5 hangers is outside what I can bring (1 to 4 hangers)."
+    reply = session.send("bring 3 hangers")
+    assert reply.done and reply.params == {"count": 3} and reply.text == "Great, I will bring hangers (3 hangers) now."
+
+
+def test_doing_is_decided_over_the_catalogue(tmp_path):
+    domain = _counted_domain(tmp_path, title="fetch hangers")  # no "the"/"a" after the verb; fetch acts
+    assert domain.tasks["bring_hangers"].doing and domain.tasks["cook_bacon"].doing
+    assert not domain.tasks["toast"].doing  # one word names a thing
+    data = yaml.safe_load(DOMAIN)
+    data["tasks"]["cook_pancakes"] = {"title": "cook pancakes", "description": "Pancakes.", "steps": ["serve()"]}
+    data["tasks"]["cook_the_eggs"] = {"title": "cook the eggs", "description": "Eggs.", "steps": ["serve()"]}
+    data["tasks"]["curtains"] = {"title": "open or close the curtains", "description": "Curtains.",
+                                 "steps": ["serve()"]}
+    (tmp_path / "domain.yaml").write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    tasks = load_domain(tmp_path).tasks
+    assert tasks["cook_pancakes"].doing and tasks["cook_the_eggs"].doing and tasks["curtains"].doing
+    for name in ("kitchen", "barista", "household"):  # the shipped titles read as they did
+        assert [t.doing for t in load_domain(name).tasks.values()] == \
+            [t.imperative is None or t.imperative for t in load_domain(name).tasks.values()]
+
+
+@pytest.fixture(scope="module")
+def hotel():
+    return load_domain("hotel")
+
+
+@pytest.mark.parametrize("asked, text, value", [
+    ("Which position: open or closed?", "open them", "open"),
+    ("Which position: open or closed?", "close them", "closed"),
+    ("Which position: open or closed?", "no, close them", "closed"),
+])
+def test_a_verb_form_or_a_yes_no_answer_fills_a_choice(hotel, asked, text, value):
+    task = hotel.tasks["set_the_curtains"]
+    assert read_values(ground(text, hotel), task, hotel, asking="position").values == {"position": value}
+
+
+def test_a_request_naming_a_choice_by_its_verb_runs_with_it(hotel):
+    session = Session(load_tree(TREES / "bt_action_plus.yaml"), hotel, ScriptedLLM({}), executor=NullExecutor())
+    reply = session.send("open the curtains")
+    assert reply.done and reply.task == "set_the_curtains" and reply.params == {"position": "open"}
+    assert reply.text == "Great, I will open or close the curtains (open) now."  # an imperative title
+
+
+@pytest.mark.parametrize("text, asking, value", [
+    ("yes, a feather one", "pillow", "feather_pillow"),
+    ("the second one", "pillow", "foam_pillow"),
+    ("the memory foam", "pillow", "memory_foam_pillow"),
+    ("the foam", "pillow", "foam_pillow"),  # the whole of foam pillow's own words, not part of memory foam's
+])
+def test_an_answer_by_position_or_a_distinctive_word_fills_it(hotel, text, asking, value):
+    task = hotel.tasks["bring_a_pillow"]
+    assert read_values(ground(text, hotel), task, hotel, asking=asking).values.get("pillow") == value
+
+
+def test_a_yes_with_a_value_after_a_guess_fills_it(hotel):
+    session = Session(load_tree(TREES / "bt_action_plus.yaml"), hotel, ScriptedLLM({}), executor=NullExecutor())
+    session.situate([("user", "da pillow"), ("robot", "Did you mean bring a pillow?")])
+    reply = session.send("yes, a feather one")
+    assert reply.done and reply.task == "bring_a_pillow" and reply.params == {"pillow": "feather_pillow", "count": 1}

@@ -130,7 +130,7 @@ root:
                     thanked %}You're welcome! {% endif %}{% if 'bye' in said %}Goodbye, see you soon!{% else %}{% if
                     thanked %}Anything else?{% elif 'wellbeing' in said %}I'm doing well, thank you! What can I do
                     for you?{% elif 'greeting' in said %}Hello! What can I do for you?{% elif said %}All right. What would you like
-                    instead?{% else %}I'm afraid I can't help with that.{% endif %}{% if "I can do these" not in previous_robot %} I can do these: {{ domain.listing }}.{% endif %}{% endif %}
+                    instead?{% else %}I'm afraid I can't help with that.{% endif %}{% if "I can do these" not in previous_robot %} I can do these: {{ domain.overview }}.{% endif %}{% endif %}
                 - {type: await_user, name: wait after small talk}
             - type: sequence
               name: asks what there is
@@ -140,7 +140,7 @@ root:
                   name: offer every task
                   category: ambiguous
                   text: >-
-                    I can do these: {{ domain.listing }}. I can also change one of them for you. Which one would you like?
+                    I can do these: {{ domain.overview }}. I can also change one of them for you. Which one would you like?
                 - {type: await_user, name: wait after offering}
             - type: sequence
               name: grounded actions

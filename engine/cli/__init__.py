@@ -128,8 +128,11 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("catalogue", help="print the catalogue text a model sees for a domain",
                        description="Print the domain's tasks, actions and items exactly as the prompts' "
-                                   "{{ domain.catalogue }} renders them, to see what a model is told.")
+                                   "{{ domain.catalogue }} renders them, to see what a model is told; with "
+                                   "--request, the shortlist a model is shown for that message.")
     p.add_argument("--domain", default=DEFAULT_DOMAIN, help=f"domain name or folder (default: {DEFAULT_DOMAIN})")
+    p.add_argument("--request", metavar="TEXT",
+                   help="a user message: print the catalogue cut to its shortlist (the k likeliest tasks)")
     p.set_defaults(func=cmd_catalogue)
 
     p = sub.add_parser("schema", help="print a JSON Schema (tree, prompts, domain, cases)",

@@ -130,10 +130,29 @@ def _manifest_json(manifest) -> dict:
 
 
 def cmd_catalogue(args: argparse.Namespace) -> int:
-    """Print the catalogue text of a domain exactly as prompts receive it (``{{ domain.catalogue }}``)."""
+    """Print the catalogue text of a domain exactly as prompts receive it (``{{ domain.catalogue }}``), or, for
+    ``--request``, as they receive it for that message (its shortlist)."""
     from ..domain import load_domain
 
-    print(load_domain(args.domain).catalogue())
+    domain = load_domain(args.domain)
+    if not getattr(args, "request", None):
+        print(domain.catalogue())
+        return 0
+    from ..domain.catalogue import template_view
+    from ..runtime.retrieval import retrieve
+
+    k = None
+    try:
+        from ..semantic.store import HeadSet, heads_path
+
+        if domain.path and heads_path(domain.path).is_file():
+            k = HeadSet.load(heads_path(domain.path)).shortlist.get("k")
+    except (ImportError, ValueError):  # no semantic layer, or a damaged heads file: the default k
+        k = None
+    retrieved = retrieve(domain, args.request, k=k)
+    print(template_view(domain, domain.template_context(), retrieved.tasks)["catalogue"])
+    print(f"\n(shortlist: {'every task' if retrieved.whole else f'{len(retrieved.tasks)} of {retrieved.total}'}, "
+          f"{retrieved.source})", file=sys.stderr)
     return 0
 
 

@@ -74,8 +74,9 @@ def template_view(domain: Domain, base: dict[str, Any], task_ids: Sequence[str],
     """``domain`` as templates see it for one message: ``base`` (the whole domain's context) with ``tasks``,
     ``actions``, ``items`` and ``catalogue`` cut to the shortlist, ``closest`` (the tasks whose steps a
     plan-writing prompt lists: every task of a whole catalogue, else the shortlist's first few), ``listed``
-    (the titles a reply may list) and ``more`` (how many tasks a listing leaves out). The whole catalogue
-    within bounds is ``base`` itself."""
+    (the titles a reply may list), ``listing`` (them as a reply says them), ``overview`` (the catalogue's
+    first titles, in its own order, for "what can you do?") and ``more`` (how many tasks a listing leaves
+    out). The whole catalogue within bounds is ``base`` itself."""
     named_items = list(named_items)
     whole = len(task_ids) == len(domain.tasks)
     actions, items = shown(domain, task_ids, named_items)
@@ -94,6 +95,8 @@ def template_view(domain: Domain, base: dict[str, Any], task_ids: Sequence[str],
     view["listed"] = view["tasks"][:listed]
     view["more"] = len(domain.tasks) - len(view["listed"])
     view["listing"] = listing([t["title"] for t in view["listed"]], view["more"])
+    first = list(domain.tasks.values())[:listed]  # what the robot can do, not what this message is like
+    view["overview"] = listing([t.title for t in first], len(domain.tasks) - len(first))
     return view
 
 

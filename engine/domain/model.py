@@ -163,14 +163,15 @@ class Task:
     templates: tuple[str, ...] = ()  # the steps as written, with `$name`/`${name}` (empty without params)
     allowed: Mapping[str, tuple[Arg, ...]] = field(default_factory=dict, hash=False)
 
+    imperative: bool | None = field(default=None, compare=False)  # decided over the catalogue (mark_doing)
+
     @property
     def doing(self) -> bool:
-        """Whether the title says what to do ("take out the bins") rather than names a thing ("a kite"):
-        its second word begins the object or ends the verb. Replies say "shall I take out the bins?" then,
-        not "would you like the take out the bins?"."""
-        words = self.title.lower().split()
-        return len(words) > 1 and words[1] in TITLE_VERB_NEXT or \
-            len(words) > 3 and words[1] == "and" and words[3] in TITLE_VERB_NEXT  # "load and run the dishwasher"
+        """Whether the title says what to do ("take out the bins") rather than names a thing ("a kite"). Replies
+        say "shall I take out the bins?" then, not "would you like the take out the bins?". Decided over the
+        domain's catalogue when it is built (``mark_doing``: "bring shampoo" beside "bring a towel"); a task
+        outside a domain reads its title alone (``title_says_doing``)."""
+        return title_says_doing(self.title) if self.imperative is None else self.imperative
 
     @property
     def param_items(self) -> tuple[str, ...]:
@@ -269,6 +270,29 @@ TITLE_VERB_NEXT = {"the", "a", "an", "my", "your", "our", "his", "her", "their",
                    "down", "off", "downstairs", "upstairs", "outside", "inside", "everywhere"}
 
 
+def title_says_doing(title: str) -> bool:
+    """Whether a title alone reads as an imperative: its second word begins the object or ends the verb
+    ("take out the bins", "bring a towel"), or it joins two verbs before one ("load and run the dishwasher",
+    "open or close the curtains")."""
+    words = title.lower().split()
+    return len(words) > 1 and words[1] in TITLE_VERB_NEXT or \
+        len(words) > 3 and words[1] in ("and", "or") and words[3] in TITLE_VERB_NEXT
+
+
+def mark_doing(tasks: Mapping[str, Task], actions: Iterable[str]) -> dict[str, Task]:
+    """The tasks with ``doing`` decided over the catalogue: a title of several words is an imperative when
+    it reads as one alone, or when its first word begins another title that does ("bring shampoo" beside
+    "bring a towel") or is the first word of an action's name ("polish_shoes": "polish boots")."""
+    verbs = {t.title.lower().split()[0] for t in tasks.values() if title_says_doing(t.title)}
+    verbs |= {name.split("_")[0] for name in actions}
+    out = {}
+    for key, task in tasks.items():
+        words = task.title.lower().split()
+        doing = title_says_doing(task.title) or len(words) > 1 and words[0] in verbs
+        out[key] = task if task.imperative == doing else replace(task, imperative=doing)
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class Domain:
     """A whole domain: persona, limits, item kinds, items, actions and known tasks."""
@@ -284,6 +308,10 @@ class Domain:
     path: Path | None = None
     plan_use_up: tuple[str, ...] = ()  # item kinds a plan must not leave over (plans.use_up)
     vague_words: tuple[str, ...] = ()  # words for a kind of thing ("snack"): a request naming one is vague
+
+    def __post_init__(self) -> None:
+        # each title's ``doing`` is decided once, over the whole catalogue
+        object.__setattr__(self, "tasks", mark_doing(self.tasks, self.actions))
 
     # -- lookups --------------------------------------------------------------------------------
 

@@ -271,9 +271,33 @@ class Planner:
             return self.set(steps, form, count if count is not None else self.amount(steps, form) + 1)
         wanted = self.placeable_form(item)
         if wanted is None:
+            also = self._also(steps, item, count or 1)
+            if also is not None:
+                return also
             raise PlanError(f"none of my steps can add {item} (nor anything made from it)")
         used = [self.domain.actions[s[0]] for s in reversed(steps) if self.placement(s)]
         return self._place(steps, wanted, count or 1, len(steps) - 1, used + self._placers_of(wanted))
+
+    def _also(self, steps: list[PlanStep], item: str, count: int) -> list[PlanStep] | None:
+        """The steps that act on the task's own item of ``item``'s kind done to ``count`` of ``item`` as well,
+        right after them ("tidy the hall and the bedroom as well"), where no step places ``item``; None when
+        the task has no such item or the copy does not balance."""
+        kind = self.domain.items[item].kind
+        own = [a for _, args in steps for a in args
+               if isinstance(a, str) and a != item and a in self.domain.items and self.domain.items[a].kind == kind]
+        for old in dict.fromkeys(own):  # the steps on it and on what is made of it (``carried_<old>``)
+            def to_new(a: Arg, old: str = old) -> Arg:
+                return a.replace(old, item) if isinstance(a, str) and old in a and a.replace(old, item) in \
+                    self.domain.items else a
+            acting = [i for i, (_, args) in enumerate(steps) if any(to_new(a) != a for a in args)]
+            copies = [(name, tuple(count if p.is_count else to_new(a)
+                                   for p, a in zip(self.domain.actions[name].params, args)))
+                      for name, args in (steps[i] for i in acting)]
+            try:
+                return self.balance(steps[:acting[-1] + 1] + copies + steps[acting[-1] + 1:])
+            except PlanError:
+                continue
+        return None
 
     def _place(self, steps: list[PlanStep], item: str, count: int, at: int, actions: list[Action]) -> list[PlanStep]:
         """A step placing ``count`` of ``item`` at index ``at``, by the first of ``actions`` that takes it

@@ -138,10 +138,17 @@ def _unparseable(step: str) -> bool:
 
 
 def not_offered(text: str, task_ids: Sequence[str], domain: Domain) -> list[str]:
-    """The titles of the tasks that ``text`` does not offer by its title or an alias."""
+    """The titles of the tasks that ``text`` does not offer by its title or an alias, nor by asking which of
+    its parameter's values ("Which pillow: the feather pillow or the foam pillow?" offers the pillow task)."""
     text = text.lower()
     return [task.title for task in (domain.tasks[t] for t in task_ids)
-            if not any(name.lower() in text for name in (task.title, *task.aliases))]
+            if not any(name.lower() in text for name in (task.title, *task.aliases)) and not _asks_values(text, task)]
+
+
+def _asks_values(text: str, task: Any) -> bool:
+    """Whether ``text`` names two or more allowed values of one of the task's parameters."""
+    return any(sum(str(v).replace("_", " ").lower() in text for v in task.allowed.get(p.name, ())) >= 2
+               for p in task.params)
 
 
 def judge(turn: CaseTurn, reply: Reply, domain: Domain) -> tuple[list[str], list[str]]:

@@ -15,6 +15,7 @@ from ..domain.simulation import item_limit
 from .actions import asked_steps, said_measures
 from .lexicon import Lexicon, lexicon, unknown_word
 from .parse import PARSED_BOTH, PLAIN_DOUBT, Grounding
+from .values import read_values
 from .words import (AUX_QUESTION, CHATTER, DETERMINERS, FILLER, GLUE, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL,
                     SOCIAL_COMPANY, SUBJECTS, VAGUE, WH, stem, tokenize)
 
@@ -80,7 +81,7 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
             return Decision("ambiguous", candidates=tuple(tasks))
         if (g.joined in COMBINING or lenient and _on_the_side(g)) and not g.changes and not g.quantities \
                 and len(tasks) <= 4:
-            return Decision("modification", tasks[0], Edit(tasks[0], then=tuple(tasks[1:])))
+            return Decision("modification", tasks[0], _with_values(Edit(tasks[0], then=tuple(tasks[1:])), g, domain))
         return None
     if lenient and not tasks:
         tasks, changes = _by_analogy(g, domain)
@@ -101,10 +102,28 @@ def decide(grounding: Grounding, domain: Domain, lenient: bool = False) -> Decis
         bound = _edit_over_bounds(edit, domain, {c["item"]: c["text"] for c in g.changes if "text" in c})
         if bound:
             return Decision("infeasible", tasks[0], edit, reason=bound)
-        return Decision("modification", tasks[0], edit)
+        return Decision("modification", tasks[0], _with_values(edit, g, domain))
     if len(g.heads) > 1 and not g.changes and not g.quantities:
         return Decision("ambiguous", candidates=tuple(g.heads))
     return None
+
+
+def _with_values(edit: Edit, g: Grounding, domain: Domain) -> Edit:
+    """A composed or changed task that keeps the values the message gives its own item parameters ("a foam
+    pillow and a blanket too"): each said value other than the one its steps use (the default, else the first)
+    swapped in for it."""
+    task = domain.tasks[edit.base_task]
+    said = read_values(g, task, domain).values
+    swaps = []
+    for param in task.params:
+        allowed = task.allowed.get(param.name, ())
+        value = said.get(param.name)
+        used = param.default if param.default is not None else (allowed[0] if allowed else None)
+        if param.type == "item" and value is not None and used is not None and value != used and \
+                str(used) not in edit.remove and str(used) not in dict(edit.swap):
+            swaps.append((str(used), str(value)))
+    return Edit(edit.base_task, edit.remove, edit.add, (*edit.swap, *swaps), edit.scale, edit.set, edit.then) \
+        if swaps else edit
 
 
 def declined(unknown: dict) -> str:
@@ -629,11 +648,17 @@ def asks_about_something_else(grounding: Grounding, domain: Domain) -> bool:
     toks = [t for t in g.words if t not in PUNCT]
     if _asks_how_it_is_done(toks):
         return True
-    if g.tasks or g.changes or g.quantities or asks_for_options(g, domain):
+    if g.changes or g.quantities or asks_for_options(g, domain):
         return False
+    if g.tasks and not (_asks_after_a_fact(toks) and all(m.score < 1 for m in g.tasks)):
+        return False  # a task it names, unless only as a slip in a question after a fact ("a good place")
     if _asks_after_a_fact(toks) or _praises(toks):
         return True
-    if g.heads or g.partial or g.items or g.unknown:
+    if g.heads or g.items or g.unknown:
+        return False
+    if _asks_whether(toks, lexicon(domain)):  # "is the pool busy?", whatever title has its words
+        return True
+    if g.partial:
         return False
     asking = WH - {"which", "whose"} | AUX_QUESTION - {"has", "have", "am"}  # "which one ...?" asks for a pick
     words = [t for t in toks if t not in FILLER or t in asking]
@@ -665,6 +690,26 @@ def _asks_after_a_fact(toks: list[str]) -> bool:
     if first == "why" and "not" in toks[at:at + 4]:
         return False
     return not _requests(toks) and not {"should", "shall"} & set(toks)
+
+
+WHETHER = {"is", "are", "was", "were", "does", "do", "did"}  # a yes/no question's first word
+ABOUT_THE_WORLD = {"the", "there", "this", "that", "these", "those", "it", "your", "any"}  # its subject: no "you"
+
+
+def _asks_whether(toks: list[str], lex: Lexicon) -> bool:
+    """A yes/no question about how the world is ("is the pool busy?", "are there shops nearby?",
+    "does the bar serve food?"): it opens with "is/are/does ..." and a subject other than the robot or the
+    user ("do you have X?" asks for X; "do it", "do the laundry" are imperatives), and says no request verb, no verb of the domain's actions and no
+    request frame ("can you ...")."""
+    at = next((k for k, t in enumerate(toks) if t not in FILLER - WHETHER and t not in CHATTER), len(toks))
+    first, second = (toks + ["", ""])[at:at + 2]
+    if first not in WHETHER or second not in ABOUT_THE_WORLD:
+        return False
+    if first in ("do", "did") and (second == "it" or "?" not in toks):
+        return False  # "do it", "do the laundry": an imperative
+    verbs = REQUEST_VERBS | lex.verbs
+    return not _requests(toks) and not any(t in verbs or stem(t) in verbs for t in toks[at + 1:]) and \
+        not {"should", "shall", "please"} & set(toks)
 
 
 TELLING = {"tell", "explain", "describe", "teach"}

@@ -51,6 +51,29 @@ def label_words(toks: list[str], stems: list[str], lex: Lexicon, taken: dict[int
         kind, value, end = found if len(found) == 3 else (found[0], toks[i], found[1])
         labels.append(Label(kind, value, i, end, toks[i]))
         i = end
+    return _place_names(labels)
+
+
+PLACE = "place"  # the value of the labels of a place named by its number ("to room 208")
+TOWARDS = {"to", "into", "in", "at", "from", "for", "by", "near", "inside"}
+
+
+def _place_names(labels: list[Label]) -> list[Label]:
+    """``labels`` with a place named by a number after its noun ("to room 208", "at table 4") read as one
+    place, filler words of the request: where it goes, neither a count nor a thing asked for. The noun is one
+    word after "to", "at", "in"... (and maybe a determiner), the number ends the phrase."""
+    for k, lab in enumerate(labels):
+        if lab.kind != "qty" or k < 2 or not str(lab.word).isdigit():
+            continue
+        noun = labels[k - 1]
+        before = labels[k - 2]
+        if before.word in DETERMINERS and k >= 3:
+            before = labels[k - 3]
+        after = labels[k + 1] if k + 1 < len(labels) else None
+        if noun.kind in ("item", "unknown", "vocab", "itemword", "taskword") and noun.end - noun.start == 1 and \
+                before.word in TOWARDS and (after is None or after.kind in ("punct", "filler", "conj")):
+            for place in (noun, lab):
+                place.kind, place.value = "filler", PLACE
     return labels
 
 
@@ -80,13 +103,16 @@ def _item_at(stems: list[str], i: int, lex: Lexicon, taken: dict) -> tuple | Non
         return None
     best = None
     after_determiner = i > 0 and _counts_or_determines(stems[i - 1])
+    exact = lex.name_words
     for p in lex.items_starting(stems[i]):
         end = i + len(p.words)
         if end > len(stems) or any(j in taken for j in range(i, end)):
             continue
         if len(p.words) == 1 and p.words[0] in FILLER and not after_determiner:
             continue  # a name that is also a word of talk ("can") names the item only as a noun ("the can")
-        scores = [similarity(stems[i + k], w) for k, w in enumerate(p.words)]
+        # a word of a task's or an item's name said as it is is no slip of another ("bathroom" no "bathrobe")
+        scores = [similarity(stems[i + k], w) if stems[i + k] == w or stems[i + k] not in exact else 0.0
+                  for k, w in enumerate(p.words)]
         if min(scores) >= 0.8 and (best is None or (len(p.words), sum(scores)) > best[0]):
             best = ((len(p.words), sum(scores)), p.ref, end)
     if best is None and i + 1 < len(stems) and not {stems[i], stems[i + 1]} & lex.item_words:

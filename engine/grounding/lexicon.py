@@ -55,6 +55,7 @@ class Lexicon:
         self.item_phrases = sorted(phrases.values(), key=lambda p: -len(p.words))
         self.item_words = {w for p in self.item_phrases for w in p.content}
         self.task_words = {w for p in self.task_phrases for w in p.content}
+        self.name_words = self.task_words | self.item_words  # a word said as one of these is never a slip of another
         self._by_start: dict[str, list[Phrase]] = {}  # item phrases by what their first word could be heard as
         for p in self.item_phrases:
             keys = {p.words[0][:1]} | ({"~" + sound(p.words[0])} if len(p.words[0]) >= 5 else set())
@@ -101,6 +102,14 @@ class Lexicon:
             self._by_letter.setdefault((w[:1], len(w)), []).append(w)
             if len(w) >= 5:
                 self._by_sound.setdefault(sound(w), []).append(w)
+        item_words: dict[str, set[str]] = {}
+        for p in self.item_phrases:
+            item_words.setdefault(p.ref, set()).update(p.content)
+        # each task's own words: its names' and those of the items it chooses among (the first word of one
+        # of its values' names), which tell two equally good slips apart (``find_tasks``)
+        self.own_words: dict[str, set[str]] = {task.id: {w for p in _task_phrases(task) for w in p.content} |
+                                               {w for i in task.param_items for w in item_words.get(i, ())}
+                                               for task in domain.tasks.values()}
         self._heard: dict[str, tuple[str, ...]] = {}  # said word -> the content words it may be (memo)
         self.unknown_words: dict[str, bool] = {}  # word -> ``unknown_word`` (memo)
 
@@ -193,6 +202,7 @@ class _Said:
         self.edit = [w in _STOPS for w in stems]
         self.substance = [w not in _QUIET and w != "," for w in stems]
         self.unknown = [unknown_word(w, lex) for w in stems]
+        self.exact = lex.name_words
         self._hits: dict[str, list[tuple[float, int, int]]] = {}
         self._unknown_before = [0]  # how many unknown words come before each position
         for flag in self.unknown:
@@ -235,7 +245,9 @@ class _Said:
             found = []
             stems = self.stems
             for j, said in enumerate(stems):
-                score = similarity(said, word)
+                # a word of a task's or an item's name said as it is names that, not another it sounds like
+                # ("bathroom" is no "bathrobe" where "bathroom" is a word of the catalogue too)
+                score = similarity(said, word) if said == word or said not in self.exact else 0.0
                 if not score and j + 1 < len(stems) and said not in FILLER:
                     score = 0.9 * (similarity(said + stems[j + 1], word) >= 0.8)
                     if score:
@@ -422,10 +434,35 @@ def find_tasks(stems: list[str], lex: Lexicon) -> tuple[list[TaskMention], dict[
             chosen.append((m, p))
         elif all(c[0].key() == m.key() and (c[0].start, c[0].end) == (m.start, m.end) for c in clash):
             chosen.append((m, p))  # an equally good reading of the same words
-    chosen.sort(key=lambda mp: mp[0].start)
+    kept = _told_apart(chosen, stems, lex)
+    set_aside = {p.ref for _, p in chosen} - {p.ref for _, p in kept}  # a reading the words next to it rule out
+    chosen = sorted(kept, key=lambda mp: mp[0].start)
     mentions = [TaskMention(p.ref, round(m.score, 3), m.start, m.end, m.noisy, round(m.heard, 3)) for m, p in chosen]
     positions = {j: (i, p.ref) for i, (m, p) in enumerate(chosen) for j in _span(m, stems)}
-    return mentions, positions, _undominated(partial) - {m.task for m in mentions}
+    return mentions, positions, _undominated(partial) - {m.task for m in mentions} - set_aside
+
+
+def _told_apart(chosen: list[tuple[_Match, Phrase]], stems: list[str], lex: Lexicon) -> list[tuple[_Match, Phrase]]:
+    """Equally good readings of the same words where a slip was heard (a word one edit from a word of each) told
+    apart by the words next to them: those whose task's own words (``Lexicon.own_words``) hold the nearest word of
+    substance on either side win, where some but not all do."""
+    spans: dict[tuple[int, int], list[int]] = {}
+    for k, (m, _) in enumerate(chosen):
+        spans.setdefault((m.start, m.end), []).append(k)
+    dropped: set[int] = set()
+    for (start, end), ks in spans.items():
+        if len(ks) < 2 or all(chosen[k][0].score >= 1 for k in ks):
+            continue
+        near = set()
+        for j, step in ((start - 1, -1), (end, 1)):
+            while 0 <= j < len(stems) and (stems[j] in GLUE | FILLER or stems[j] == ","):
+                j += step
+            if 0 <= j < len(stems) and stems[j] not in HARD_STOPS:
+                near.add(stems[j])
+        fits = [k for k in ks if near & lex.own_words.get(chosen[k][1].ref, set())]
+        if fits and len(fits) < len(ks):
+            dropped |= set(ks) - set(fits)
+    return [c for k, c in enumerate(chosen) if k not in dropped]
 
 
 def _undominated(partial: dict[str, list[set[int]]]) -> set[str]:

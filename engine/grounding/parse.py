@@ -14,9 +14,9 @@ from ..domain.edit import ALL
 from .labels import (FRACTION, ITEM_WORDS, MODIFIERS, NO_NUMBER, Label, label_words, next_label, previous_label,
                      read_chunk, read_slot, unknown_head)
 from .lexicon import Lexicon, TaskMention, find_tasks, lexicon
-from .values import param_numbers
-from .words import (ARTICLES, AS_IS, AUX_QUESTION, CHATTER, COUNT_UNITS, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
-                    GLUE, LOCATING, NUMBERS, PUNCT, REQUEST_VERBS, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
+from .values import name_words, param_numbers, value_words
+from .words import (HARD_STOPS, ARTICLES, AS_IS, AUX_QUESTION, CHATTER, COUNT_UNITS, DETERMINERS, DOING_VERBS, EXPLICIT_ADD, FACTORS, FILLER,
+                    GLUE, LOCATING, NUMBERS, PUNCT, REQUEST_VERBS, SOCIAL, SUBJECTS, SWAP_LINKS, WH, distance, stem, tokenize)
 
 
 @dataclass(frozen=True)
@@ -204,7 +204,16 @@ def _ground(text: str, domain: Domain, offered: list[str] | None) -> Grounding:
     toks = compounds(rejoined(tokenize(text), lex), lex)
     stems = [stem(t) for t in toks]
     mentions, taken, partial = find_tasks(stems, lex)
+    if only_greets(toks, lex):  # "Morning <name>!": no task, whatever title has the word of the time of day
+        mentions, taken, partial = [], {}, set()
     parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
+    if not mentions:
+        mentions = _named_by_value(parse, domain)
+    kept = _items_of_another(mentions, parse.labels, domain)
+    if len(kept) < len(mentions):  # the words of a dropped mention are read again, as the item they say
+        mentions, dropped = kept, {m.task for m in mentions} - {m.task for m in kept}
+        taken = {i: v for i, v in taken.items() if v[1] not in dropped}
+        parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
     if _is_question(toks):
         parse.doubts.append("a question")
     for m in mentions:
@@ -220,10 +229,13 @@ def _ground(text: str, domain: Domain, offered: list[str] | None) -> Grounding:
     for lab in parse.labels:  # "tidy up the lounge": the room the task itself acts on, not a word left over
         if lab.kind == "item" and lab.value in own and lab.word in stray:
             stray.remove(lab.word)
+    _own_values(parse, mentions, domain, stray)
     counts = {n for m in mentions for n in param_numbers(toks, domain.tasks[m.task]).values()}
     stray = [w for w in stray if not (w.isdigit() and int(w) in counts or NUMBERS.get(w) in counts)]  # "three of them"
     when = _when_clauses(parse.labels, mentions)
     stray = [w for w in stray if w not in when]
+    if _trails_off(toks):
+        parse.doubts.append("the message trails off with 'or'")
     labels = parse.labels
     option = next((lab.value for lab in labels if lab.kind == "ref"), None)
     content = [lab for lab in labels if lab.kind not in ("filler", "punct")]
@@ -239,18 +251,82 @@ def _ground(text: str, domain: Domain, offered: list[str] | None) -> Grounding:
         words=tuple(toks))
 
 
+GREETING_COMPANY = {"good", "there", "all", "everyone", "to", "you", "and", "a", "very", "oh", "well", "um", "uh",
+                    "er", "so"}  # "good morning to you", "hi there", "morning all"
+
+
+def only_greets(toks: list[str], lex: Lexicon) -> bool:
+    """Whether a message only greets: greeting words ("morning", "good evening", "hello"), the robot's name and
+    punctuation (and the few words that go with a greeting: "hi there", "good morning to you"). It names no
+    task, though a title holds one of its words ("a morning call")."""
+    said = [t for t in toks if t not in PUNCT]
+    return bool(said) and any(t in SOCIAL["greeting"] for t in said) and \
+        all(t in SOCIAL["greeting"] | GREETING_COMPANY or stem(t) in lex.names for t in said)
+
+
+def _items_of_another(mentions: list[TaskMention], labels: list[Label], domain: Domain) -> list[TaskMention]:
+    """The mentions less those within (or ending) the words of an item named after another task named in full
+    that uses items of its kind ("restock the minibar, sparkling water instead of still": the water is the
+    minibar's, not a request for the task that brings water of a kind)."""
+    full = [m for m in mentions if m.score >= 1 and not m.noisy]
+    items = [lab for lab in labels if lab.kind == "item" and lab.value in domain.items]
+    kept = []
+    for m in mentions:
+        words = [lab.word for lab in labels if m.start <= lab.start < m.end]
+        inside = [lab.value for lab in items if lab.start <= m.start and m.end <= lab.end and  # within, and
+                  (lab.start, lab.end) != (m.start, m.end) or  # more than the mention; or "sparkling" "water"
+                  lab.end == m.start and str(lab.value).split("_")[-len(words):] == words]
+        others = [n for n in full if n.task != m.task and n.end <= m.start]  # named first: what the item edits
+        if inside and any(domain.items[inside[0]].kind in _kinds_used(domain.tasks[n.task], domain) for n in others):
+            continue
+        kept.append(m)
+    return kept
+
+
+def _kinds_used(task: Any, domain: Domain) -> set[str | None]:
+    """The kinds of the items a task's steps name."""
+    return {domain.items[str(a)].kind for step in task.steps for a in step.args if str(a) in domain.items}
+
+
+def _named_by_value(parse: _Parse, domain: Domain) -> list[TaskMention]:
+    """The task a message that names none asks for by a value of its item parameter ("two <value>s, please"
+    of a task choosing among such values): every item named is a value only that task chooses among, nothing
+    else is asked for (no other word of substance), and a count of it is within the task's number parameter;
+    the mention spans the first such item (which stays an item, the value ``fill_parameters`` binds)."""
+    named = [lab for lab in parse.labels if lab.kind == "item"]
+    if not named or any(lab.kind in ("unknown", "vocab", "taskword", "itemword", "op", "neg", "wh", "vague", "talk",
+                                     "ref", "conj") for lab in parse.labels):
+        return []
+    owners = {t.id for t in domain.tasks.values() if all(lab.value in t.param_items for lab in named)}
+    if len(owners) != 1 or any(sum(lab.value in t.param_items for t in domain.tasks.values()) != 1 for lab in named):
+        return []
+    task = domain.tasks[owners.pop()]
+    counts = [p for p in task.params if p.type == "number"]
+    for k, lab in enumerate(parse.labels):
+        if lab.kind != "qty":
+            continue
+        low, high = counts[0].min if counts else None, counts[0].max if counts else None
+        if len(counts) != 1 or not (1 if low is None else low) <= lab.value <= (parse.limit if high is None else high):
+            return []  # a count the task cannot take: no clear reading of it
+        if k + 1 >= len(parse.labels) or parse.labels[k + 1].kind != "item":
+            return []  # a number of something else
+    first = named[0]
+    return [TaskMention(task.id, 1.0, first.start, first.end)]
+
+
 def titles_said(text: str, domain: Domain) -> list[str]:
-    """The tasks whose whole title ``text`` says word for word, in the order said; a title inside a longer one
-    said at the same place is the longer one ("the large X" is not also "X"). How the robot's own
-    offers are read back: it names each option by its exact title."""
+    """The tasks whose whole title (or an alias) ``text`` says word for word, in the order said; a name inside
+    a longer one said at the same place is the longer one ("the large X" is not also "X"). How the robot's
+    own offers are read back: it names each option by its exact title."""
     said = f" {' '.join(_WORD.findall(text.lower()))} "
     spans = []
     for task in domain.tasks.values():
-        title = f" {' '.join(_WORD.findall(task.title.lower()))} "
-        start = said.find(title)
-        while start >= 0 and title.strip():
-            spans.append((start, start + len(title) - 1, task.id))
-            start = said.find(title, start + 1)
+        for name in (task.title, *task.aliases):
+            title = f" {' '.join(_WORD.findall(name.lower()))} "
+            start = said.find(title)
+            while start >= 0 and title.strip():
+                spans.append((start, start + len(title) - 1, task.id))
+                start = said.find(title, start + 1)
     out, end = [], -1
     for start, stop, task_id in sorted(spans, key=lambda s: (s[0], s[0] - s[1])):
         if start >= end:
@@ -260,6 +336,72 @@ def titles_said(text: str, domain: Domain) -> list[str]:
 
 
 _WORD = re.compile(r"[a-z0-9']+")
+
+
+def values_said(toks: list[str], mentions: list[TaskMention], domain: Domain) -> set[int]:
+    """The token indices that say a value of a named task's own parameter: an item's name or synonym or a
+    choice's value in full (a word of it outside the task's name: "a foam pillow", "a pepperoni pizza", "at
+    seven"), a word just before the task's name that only one of its values has ("a memory foam pillow"), and a
+    number with the parameter's unit or name ("22 degrees"). The task's own words: neither a change of it nor
+    words left over (``fill_parameters`` binds them)."""
+    stems = [stem(t) for t in toks]
+    at: set[int] = set()
+    for m in mentions:
+        task = domain.tasks[m.task]
+        names = name_words(task)  # "a pot of green tea": "green" lies inside the name heard, but is none of it
+        span = {k for k in range(m.start, m.end) if stems[k] in names}
+        for param in task.params:
+            if param.type == "number":
+                marks = {stem(w) for w in [*param.name.split("_"), *(param.unit or "").split()]} - {""}
+                at |= {k for i, t in enumerate(toks) if (t.isdigit() or t in NUMBERS) and i + 1 < len(toks)
+                       and stems[i + 1] in marks for k in (i, i + 1)}
+                continue
+            allowed = task.allowed.get(param.name, ())
+            words = {v: [[stem(w) for w in phrase.split()] for phrase in value_words(param, v, domain)]
+                     for v in allowed}
+            for phrases in words.values():
+                for phrase in phrases:
+                    n = len(phrase)
+                    for i in range(len(stems) - n + 1):
+                        if n and stems[i:i + n] == phrase and not set(range(i, i + n)) <= span:
+                            at |= set(range(i, i + n))
+            every = {v: {w for phrase in words[v] for w in phrase} for v in allowed}
+            alone = set().union(*(every[v] - set().union(*(every[o] for o in allowed if o != v)) for v in allowed)) \
+                - GLUE - FILLER
+            k = m.start - 1
+            while k >= 0 and (stems[k] in alone or k in at):  # "a memory foam pillow", "a green pot of tea"
+                at.add(k)
+                k -= 1
+    return at
+
+
+def _own_values(parse: _Parse, mentions: list[TaskMention], domain: Domain, stray: list[str]) -> None:
+    """Words that say a value of a named task's own parameter (``values_said``) are neither left over nor a
+    change of the task: out of ``stray``, out of the doubts, and no addition of an item the task chooses
+    among."""
+    at = values_said(parse.toks, mentions, domain)
+    if not at:
+        return
+    said = {parse.toks[i] for i in at}
+    stray[:] = [w for w in stray if w not in said]
+    parse.doubts[:] = [d for d in parse.doubts if d not in {f"'{w}' before a task name changes it" for w in said}]
+    chosen = {item for m in mentions for item in domain.tasks[m.task].param_items}
+    placed = {lab.value for lab in parse.labels if lab.kind == "item" and lab.start in at}
+    parse.changes[:] = [c for c in parse.changes if not (c["op"] == "add" and c.get("item") in chosen & placed
+                                                        and c.get("count") is None and not c.get("explicit"))]
+    numbers = {i for i in at if parse.toks[i].isdigit() or parse.toks[i] in NUMBERS}
+    parse.quantities[:] = [q for q in parse.quantities if not (q["of"] == "measure" and any(
+        parse.toks[i] in (str(q["value"]),) or NUMBERS.get(parse.toks[i]) == q["value"] for i in numbers))]
+
+
+TIMES = {"tomorrow", "tonight", "today", "overnight", "later", "morning", "afternoon", "evening", "night",
+         "weekend", "midnight", "noon", "midday"}  # when a request is wanted, never a thing asked for
+
+
+def _trails_off(toks: list[str]) -> bool:
+    """Whether the message ends on "or" (past filler and punctuation): "the X um or" hesitates between readings."""
+    rest = [t for t in toks if t not in PUNCT and t not in FILLER - {"or"}]
+    return bool(rest) and rest[-1] == "or"
 WHEN = {"before", "after", "when", "while", "until", "once"}  # "... before the guests come": when, not what
 
 
@@ -405,8 +547,21 @@ def _apply(parse: _Parse, op: str, things: list[dict], count: int | None, at: in
         elif how == "more":
             parse.changes.append({"op": "more", "item": thing["item"], "count": amount})
         else:  # "add X", "plus X" say it goes on top; "with X" may also mean instead of what the task has
-            explicit = {"explicit": True} if parse.labels[at].word in EXPLICIT_ADD else {}
+            word = parse.labels[at].word
+            explicit = {"explicit": True} if word in EXPLICIT_ADD or \
+                word == "and" and _as_well(parse.toks, parse.labels[at].start) else {}
             parse.changes.append({"op": "add", "item": thing["item"], "count": amount, **explicit})
+
+
+def _as_well(toks: list[str], at: int) -> bool:
+    """Whether "too", "as well" or "also" follows the word at ``at`` in its sentence ("<task> and the X as
+    well"): X goes on top of what the task has, never in place of one of its items."""
+    after = []
+    for t in toks[at + 1:]:
+        if t in HARD_STOPS:
+            break
+        after.append(t)
+    return "too" in after or "also" in after or any(a == "as" and b == "well" for a, b in zip(after, after[1:]))
 
 
 def _factor(parse: _Parse, how: str, at: int) -> float:
@@ -568,6 +723,11 @@ def _request_frames(parse: _Parse) -> None:
             at = next((k for k, x in enumerate(chunk) if k and x.word in LOCATING and k + 1 < len(chunk)
                        and chunk[k + 1].word in DETERMINERS), len(chunk))
             chunk = chunk[:at]  # "the windows in the living room": the windows, and where they are
+            while chunk and chunk[-1].word in TIMES:  # "make me a kite tomorrow": when, not what
+                chunk[-1].used = True
+                chunk = chunk[:-1]
+            if all(x.kind == "filler" for x in chunk):
+                continue  # "wake me tomorrow": when, not a thing asked for
             thing = asked_thing(chunk, parse.toks, parse.lex)
             if thing and str(thing.get("doubt", "")).startswith(NO_NUMBER):
                 parse.doubts.append(thing["doubt"])  # "a few slices of X": no thing lacking, and no count

@@ -49,7 +49,16 @@ def value_words(param: Param, value: Arg, domain: Domain) -> list[str]:
     if param.type == "item" and str(value) in domain.items:
         item = domain.items[str(value)]
         return [name_key(item.name), *map(name_key, item.synonyms)]
-    return [name_key(str(value))]
+    said = name_key(str(value))
+    if param.type == "choice" and " " not in said and said.endswith("ed") and len(said) > 5:
+        return [said, said[:-1], said[:-2]]  # a state said as its verb: "close the curtains" (closed)
+    return [said]
+
+
+def name_words(task: Task) -> set[str]:
+    """The stemmed words of a task's names (its id, title and aliases)."""
+    texts = [task.id.replace("_", " "), task.title, *task.aliases]
+    return {stem(w) for text in texts for w in name_key(text).replace("-", " ").split()}
 
 
 def say_value(param: Param, value: Arg) -> str:
@@ -66,7 +75,8 @@ def read_values(grounding: Grounding, task: Task, domain: Domain, asking: str | 
     toks = list(grounding.words)
     stems = [stem(t) for t in toks]
     numbers = _numbers(toks)
-    own = {i for m in grounding.tasks if m.task == task.id for i in range(m.start, m.end)}
+    names = name_words(task)  # a value's word inside the task's span but no word of its names is said apart
+    own = {i for m in grounding.tasks if m.task == task.id for i in range(m.start, m.end) if stems[i] in names}
     values: dict[str, Arg] = {}
     several: list[str] = []
     beyond: dict[str, int] = {}
@@ -84,6 +94,8 @@ def read_values(grounding: Grounding, task: Task, domain: Domain, asking: str | 
                     beyond[param.name] = found
             continue
         said = _named(param, allowed, toks, grounding.items, domain, own)
+        if not said:  # "a european plug adapter": a word just before the task's name that one value alone has
+            said = _before_name(param, allowed, stems, grounding.tasks, task, domain)
         if not said and asked:
             said = _in_part(param, allowed, stems, domain) or _ordinal(grounding.option, allowed)
             if not said and len(numbers) == 1 and _only_number(toks):
@@ -123,6 +135,25 @@ def _said_apart(words: list[str], toks: list[str], own: set[int]) -> bool:
     return any(toks[i:i + n] == words and not set(range(i, i + n)) <= own for i in range(len(toks) - n + 1))
 
 
+def _before_name(param: Param, allowed: tuple[Arg, ...], stems: list[str], mentions: tuple[TaskMention, ...],
+                 task: Task, domain: Domain) -> list[Arg]:
+    """The one allowed value that the words just before the task's name belong to alone ("a european plug
+    adapter": the eu adapter), as a modifier of the name."""
+    words = {v: {stem(w) for name in value_words(param, v, domain) for w in name.split()} for v in allowed}
+    alone = {v: words[v] - set().union(*(words[o] for o in allowed if o != v)) - {stem(w) for w in FILLER | GLUE}
+             for v in allowed}
+    found: list[Arg] = []
+    for m in mentions:
+        k = m.start - 1
+        while m.task == task.id and k >= 0 and stems[k] not in PUNCT:
+            hit = [v for v in allowed if stems[k] in alone[v]]
+            if len(hit) != 1:
+                break
+            found.append(hit[0])
+            k -= 1
+    return list(dict.fromkeys(found)) if len(set(found)) == 1 else []
+
+
 def _in_part(param: Param, allowed: tuple[Arg, ...], stems: list[str], domain: Domain) -> list[Arg]:
     """The one allowed value that a word of the message belongs to alone ("large" of large_box, not "box"),
     the word said as it is or as a likely slip or form of it ("close them": closed)."""
@@ -132,6 +163,11 @@ def _in_part(param: Param, allowed: tuple[Arg, ...], stems: list[str], domain: D
     exact = [v for v in allowed if said & own[v]]
     if exact:
         return exact
+    common = set.intersection(*words.values()) if words else set()
+    whole = [v for v in allowed if said and any(said == {stem(w) for w in name.split()} - common
+                                                for name in value_words(param, v, domain))]  # "the foam"
+    if len(whole) == 1:
+        return whole
     return [v for v in allowed if any(similarity(s, w) >= STRONG for s in said for w in own[v])]
 
 
@@ -178,12 +214,77 @@ def _lone_count(task: Task) -> str | None:
 
 def with_values(task: Task, values: Mapping[str, Arg]) -> str:
     """The bound values as the robot names them after the task ("large box, 3 slices"): each said value or
-    default that is not the only one allowed."""
+    default that is not the only one allowed; a number with what it counts or its unit ("2 hangers",
+    "19 degrees")."""
     parts = []
     for param in task.params:
         if param.name not in values:
             continue
         value = values[param.name]
         shown = say_value(param, value)
-        parts.append(f"{shown} {param.name.replace('_', ' ')}" if param.type == "number" else shown)
+        parts.append(f"{shown} {counted(task, param, value)}" if param.type == "number" else shown)
     return ", ".join(parts)
+
+
+COUNT_NAMES = {"count", "number", "quantity", "amount", "n", "how_many"}  # a count's name that is no thing
+
+
+def counted(task: Task, param: Param, value: Arg | None = None) -> str:
+    """What a number parameter counts or measures, as the robot says it: its unit ("degrees"), its name when
+    that names a thing ("slices"), what its description counts ("suitcases"), else the thing the task's title
+    names ("bring hangers": hangers; "bring a pillow": pillows); one of it (``value`` 1) in the singular."""
+    if param.unit:
+        return param.unit
+    if param.name not in COUNT_NAMES:
+        plural = param.name.replace("_", " ")
+    else:
+        described = param.description.lower().split()
+        described = described[2:] if described[:2] == ["how", "many"] else described
+        plural = " ".join(described) or _title_thing(task) or "of them"
+    return _singular(plural) if value == 1 else plural
+
+
+_PARTICLES = {"up", "down", "out", "away", "off", "back", "in", "here", "there", "please"}
+_QUANTIFIERS = {"a", "an", "the", "some", "my", "your", "our", "extra", "more", "another", "any", "few"}
+
+
+def _title_thing(task: Task) -> str:
+    """The thing a task's title names, in the plural: its words after the verb (of a title that is an
+    imperative), without determiners or a trailing particle ("bring a jug of milk": jugs of milk)."""
+    words = name_key(task.title).split()
+    if task.doing:
+        words = words[3:] if len(words) > 3 and words[1] in ("and", "or") else words[1:]
+    while words and words[-1] in _PARTICLES:
+        words.pop()
+    one = bool(words) and words[0] in ("a", "an", "another")
+    while words and words[0] in _QUANTIFIERS:
+        words.pop(0)
+    if one and words:
+        head = words.index("of") - 1 if "of" in words[1:] else len(words) - 1
+        words[head] = _plural(words[head])
+    return " ".join(words)
+
+
+def _plural(word: str) -> str:
+    if word.endswith(("s", "x", "ch", "sh")):
+        return word + "es"
+    if word.endswith("y") and len(word) > 2 and word[-2] not in "aeiou":
+        return word[:-1] + "ies"
+    return word + "s"
+
+
+def _singular(phrase: str) -> str:
+    """The phrase with its head word (before "of", else the last) in the singular ("jugs of milk")."""
+    words = phrase.split()
+    if not words:
+        return phrase
+    head = words.index("of") - 1 if "of" in words[1:] else len(words) - 1
+    word = words[head]
+    if word.endswith("ies") and len(word) > 4:
+        word = word[:-3] + "y"
+    elif word.endswith(("ches", "shes", "sses", "xes")):
+        word = word[:-2]
+    elif word.endswith("s") and not word.endswith(("ss", "us", "'s")):
+        word = word[:-1]
+    words[head] = word
+    return " ".join(words)

@@ -14,7 +14,7 @@ DETERMINERS = {"a", "an", "the", "some", "any", "my", "our", "your", "this", "th
 FILLER = {
     "please", "pls", "plz", "thanks", "thank", "thx", "cheers", "hi", "hello", "hey", "ok", "okay", "so", "well",
     "um", "uhm", "uh", "er", "erm", "hmm", "hm", "mm", "mmm", "oh", "ah", "yes", "yeah", "yep", "sure", "right", "now", "today",
-    "tonight", "then", "also", "too", "again", "just", "really", "actually", "maybe", "perhaps", "quickly", "soon",
+    "tonight", "then", "also", "too", "again", "just", "really", "actually", "though", "maybe", "perhaps", "quickly", "soon",
     "kindly", "i", "you", "we", "it", "its", "them", "they", "me", "us", "myself", "can", "could", "would", "will", "shall",
     "should", "may", "might", "do", "does", "be", "is", "am", "are", "was", "been", "have", "has", "had", "get",
     "got", "give", "make", "want", "like", "love", "need", "fancy", "prefer", "wish", "take", "order", "go",
@@ -58,7 +58,7 @@ TALK = {"tell", "say", "sing", "explain", "show", "teach", "remind", "ask", "tal
         "option", "options", "choice", "choices", "alternative", "alternatives"}
 VAGUE = {"something", "anything", "whatever", "everything", "stuff", "thing", "things", "surprise", "usual",
          "recommend", "suggest", "best", "favourite", "favorite", "else", "somewhat", "sort", "whichever",
-         "deal"}
+         "deal", "attention"}  # "deal with the X", "the X needs some attention": do something about it
 HELPING = {"out", "with", "around"}  # "help out", "help with the dishes": a wish for help in general
 
 

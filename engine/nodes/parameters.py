@@ -7,23 +7,32 @@ from py_trees.common import Status
 
 from ..domain.model import Param, Task, or_list
 from ..grounding import ground
-from ..grounding.values import read_values, say_value
+from ..grounding.values import counted, read_values, say_value
 from ..registry import Port
 from .base import EngineBehaviour, leaf
 
+REPLY_OPENERS = {"yes", "yeah", "yep", "yup", "sure", "ok", "okay", "no", "nope", "nah"}  # a reply to a question
 
-def question(task: Task, param: Param, beyond: int | None = None) -> str:
+
+def question(task: Task, param: Param) -> str:
     """What the robot asks about an open parameter: "Which box: the small box or the large box?",
-    "How many slices (1 to 6)?"; after a number beyond its bounds, why it asks first."""
+    "How many slices (1 to 6)?" (a count by what it counts: "How many hangers (1 to 8)?")."""
     name = param.name.replace("_", " ")
     allowed = list(task.allowed.get(param.name, ()))
     if param.type == "number":
-        why = f"I can do {param.min} to {param.max} {param.unit or name}, not {beyond}. " if beyond is not None else ""
-        return f"{why}How many {param.unit or name} ({param.min} to {param.max})?"
+        return f"How many {counted(task, param)} ({param.min} to {param.max})?"
     article = "the " if param.type == "item" else ""
     shown = [article + say_value(param, v) for v in allowed]
     return f"Which {name}: {or_list(shown)}?" if len(shown) <= 6 else \
         f"Which {name}: {', '.join(shown[:6])} or another?"
+
+
+def beyond_bounds(task: Task, param: Param, value: int) -> str:
+    """Why a number said for a task's parameter cannot be done, with its bounds, worded as an action's measure
+    beyond its bounds is ("11 hangers is outside what I can bring (1 to 8 hangers)")."""
+    thing = counted(task, param)
+    verb = task.title.split()[0].lower() if task.doing else "do"
+    return f"{value} {thing} is outside what I can {verb} ({param.min} to {param.max} {thing})"
 
 
 @leaf("fill_parameters", "action",
@@ -58,6 +67,8 @@ class FillParameters(EngineBehaviour):
             self._forget_question()
             task, asking = domain.tasks[pending["task"]], pending.get("asking")
             read = read_values(ground(text, domain), task, domain, asking=asking)
+            if asking in read.beyond and asking not in read.values:
+                return self._decline(task, dict(pending.get("values") or {}), {asking: read.beyond[asking]}, asking)
             if asking not in read.values:
                 runtime.note(self, unanswered=asking)
                 return Status.FAILURE  # not an answer to the question: the tree takes it as a new request
@@ -71,14 +82,25 @@ class FillParameters(EngineBehaviour):
             task = chosen
             if pending is not None:
                 self._forget_question()
-            read = read_values(ground(text, domain), task, domain)
+            grounding = ground(text, domain)
+            read = read_values(grounding, task, domain)
+            if grounding.words[:1] and grounding.words[0] in REPLY_OPENERS:
+                # "yes, a feather one" (to "Did you mean bring a pillow?"): an answer, read as one about the
+                # first parameter left open
+                opened = [p.name for p in task.open_params(read.values) if p.type != "number"]
+                if opened:
+                    again = read_values(grounding, task, domain, asking=opened[0])
+                    read = again if opened[0] in again.values else read
             values = dict(read.values)
+        beyond = {name: n for name, n in read.beyond.items() if name not in values}
+        if beyond and not self.params.get("answering"):
+            return self._decline(task, values, beyond)
         unsettled = [p for p in task.params if p.name not in values and (p.name in read.several or p.name in read.beyond)]
         open_params = unsettled + [p for p in task.open_params(values) if p not in unsettled]
         if open_params:
             param = open_params[0]
             self.write("pending", {"task": task.id, "values": values, "asking": param.name})
-            runtime.say(question(task, param, read.beyond.get(param.name)), "ambiguous")
+            runtime.say(question(task, param), "ambiguous")
             runtime.turn.waiting = True
             runtime.note(self, task=task.id, asks=param.name, values=dict(values))
             return Status.RUNNING
@@ -87,6 +109,23 @@ class FillParameters(EngineBehaviour):
         if task.params:
             runtime.note(self, task=task.id, params=dict(bound), said=sorted(values))
         return Status.SUCCESS
+
+    def _decline(self, task: Task, values: dict, beyond: dict[str, int], asking: str | None = None) -> Status:
+        """Decline a number said beyond its parameter's bounds, saying the bounds (infeasible), and wait; an
+        answer beyond them leaves the question open, asked again."""
+        runtime = self.runtime
+        name, value = next(iter(beyond.items()))
+        param = task.param(name)
+        if param is None:
+            return Status.FAILURE
+        said = f"I'm sorry, but I can't do that. {beyond_bounds(task, param, value)}."
+        if asking is not None:
+            self.write("pending", {"task": task.id, "values": values, "asking": asking})
+            said += " " + question(task, param)
+        runtime.say(said, "infeasible")
+        runtime.turn.waiting = True
+        runtime.note(self, task=task.id, beyond={name: value}, values=dict(values))
+        return Status.RUNNING
 
     def _forget_question(self) -> None:
         key = self.port_key(next(p for p in self.manifest.ports if p.name == "pending"))
