@@ -4,7 +4,7 @@ bounds, words claimed twice, every known task's steps, simulated), each error po
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -162,25 +162,33 @@ def _claim_words(doc: Document, pointer: str, words: Any, claimant: str, owners:
     return errors
 
 
+def _declared(doc: Document, base: str, raw_params: Any, build: Any, params: dict[str, Param],
+              errors: list[ConfigError]) -> Iterator[tuple[str, Any, Param | None]]:
+    """Each parameter of a ``params:`` list as (its pointer, its raw data, the parameter ``build`` makes of it,
+    None when malformed), recording it by name in ``params`` and a duplicate name in ``errors``."""
+    for index, raw in enumerate(raw_params if isinstance(raw_params, list) else []):
+        param = build(raw)
+        where = f"{base}/params/{index}"
+        if param is not None:
+            if param.name in params:
+                errors.append(doc.error(f"{where}/name", f"duplicate parameter {param.name!r}",
+                                        "give each parameter its own name"))
+            params.setdefault(param.name, param)
+        yield where, raw, param
+
+
 def _check_action(doc: Document, base: str, raw: Any, items: dict[str, Item], kinds: dict,
                   limits: Limits) -> list[ConfigError]:
     if not isinstance(raw, dict):
         return []
-    errors = []
+    errors: list[ConfigError] = []
     params: dict[str, Param] = {}
     opaque: set[str] = set()  # parameters too malformed to check (the schema reports them)
-    raw_params = raw.get("params", [])
-    for index, raw_param in enumerate(raw_params if isinstance(raw_params, list) else []):
-        param = build_param(raw_param)
+    for where, raw_param, param in _declared(doc, base, raw.get("params", []), build_param, params, errors):
         if param is None:
             if isinstance(raw_param, dict) and isinstance(raw_param.get("name"), str):
                 opaque.add(raw_param["name"])
             continue
-        where = f"{base}/params/{index}"
-        if param.name in params:
-            errors.append(doc.error(f"{where}/name", f"duplicate parameter {param.name!r}",
-                                    "give each parameter its own name"))
-        params.setdefault(param.name, param)
         errors += _check_param(doc, where, raw_param, param, items, kinds, limits)
 
     for section in ("consumes", "produces"):
@@ -381,16 +389,10 @@ def _task_params(doc: Document, base: str, raw_params: Any, items: dict[str, Ite
     params: dict[str, Param] = {}
     errors: list[ConfigError] = []
     sound = True
-    for index, raw in enumerate(raw_params if isinstance(raw_params, list) else []):
-        param = build_task_param(raw)
+    for where, raw, param in _declared(doc, base, raw_params, build_task_param, params, errors):
         if param is None:
             sound = False
             continue
-        where = f"{base}/params/{index}"
-        if param.name in params:
-            errors.append(doc.error(f"{where}/name", f"duplicate parameter {param.name!r}",
-                                    "give each parameter its own name"))
-        params.setdefault(param.name, param)
         found = _check_param(doc, where, raw, param, items, dict(kinds), limits)
         errors += found
         sound = sound and not found
