@@ -104,3 +104,15 @@ def test_oracle_executes_nothing_unexpected(oracle, key, tree_name):
     result = oracle(key, tree_name)
     wrong = [(c.id, i + 1) for c in result.cases for i, t in enumerate(c.turns) if set(t.errors) & WRONG]
     assert wrong == []
+
+
+def test_a_list_of_chores_said_in_order_names_the_task_called_that(tmp_path):
+    """Two generated tasks do the same chores in another order; the one whose title is said word for word is
+    meant (grounding is tolerant of word order, so both match the words)."""
+    from engine.grounding import decide, ground
+
+    domain = load_domain(generate(1000, 0, tmp_path, base="household"))
+    said = "Please fold the laundry, wipe the coffee table and mop the kitchen floor."
+    decision = decide(ground(said, domain), domain)
+    assert decision is not None and decision.category == "clear"
+    assert decision.task == "fold_the_laundry_wipe_the_coffee_table_and_mop_the_kitchen_floor"

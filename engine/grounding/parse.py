@@ -209,6 +209,7 @@ def _ground(text: str, domain: Domain, offered: list[str] | None) -> Grounding:
     parse = _Parse(toks, label_words(toks, stems, lex, taken), lex, domain.limits.max_quantity)
     if not mentions:
         mentions = _named_by_value(parse, domain)
+    mentions = _said_in_order(mentions, text, domain)
     kept = _items_of_another(mentions, parse.labels, domain)
     if len(kept) < len(mentions):  # the words of a dropped mention are read again, as the item they say
         mentions, dropped = kept, {m.task for m in mentions} - {m.task for m in kept}
@@ -262,6 +263,23 @@ def only_greets(toks: list[str], lex: Lexicon) -> bool:
     said = [t for t in toks if t not in PUNCT]
     return bool(said) and any(t in SOCIAL["greeting"] for t in said) and \
         all(t in SOCIAL["greeting"] | GREETING_COMPANY or stem(t) in lex.names for t in said)
+
+
+def _said_in_order(mentions: list[TaskMention], text: str, domain: Domain) -> list[TaskMention]:
+    """Of mentions that tie (the same words, as well heard), the one whose name is said word for word, where
+    just one is: "A, B and C" names the task called that, not the one called "B, A and C"."""
+    spans = [(m.start, m.end, m.score) for m in mentions]
+    tied = {span for span in spans if spans.count(span) > 1}
+    if not tied:
+        return mentions
+    said = set(titles_said(text, domain))
+    out = []
+    for m in mentions:
+        rivals = [n for n in mentions if (n.start, n.end, n.score) == (m.start, m.end, m.score)]
+        in_order = [n for n in rivals if n.task in said]
+        if len(rivals) < 2 or len(in_order) != 1 or m is in_order[0]:
+            out.append(m)
+    return out
 
 
 def _items_of_another(mentions: list[TaskMention], labels: list[Label], domain: Domain) -> list[TaskMention]:
