@@ -159,7 +159,7 @@ _ALNUM = re.compile(r"[a-z0-9]+")
 
 
 def overlap_words(text: str) -> set[str]:
-    """The words two texts are compared by when ranking tasks for a request (``preselect``): lower-case
+    """The words two texts are compared by when ranking tasks for a request (``engine.runtime.retrieval``): lower-case
     letters and digits, longer than two characters, trailing ``s`` stripped (cruder than ``stem``)."""
     return {w.rstrip("s") for w in _ALNUM.findall(text.lower()) if len(w) > 2}
 
