@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
-from typing import Any
 
 from ..domain import Domain
 
@@ -55,33 +54,27 @@ class Retrieved:
         """Whether the shortlist is the whole catalogue."""
         return len(self.tasks) == self.total
 
-    @property
-    def listed(self) -> tuple[str, ...]:
-        """The tasks a reply may list by name (at most :data:`LISTED`)."""
-        return self.tasks[:LISTED]
-
 
 def bounded_k(k: int | None) -> int:
     """``k`` (or the default) within MIN_K..MAX_K."""
     return max(MIN_K, min(MAX_K, k or DEFAULT_K))
 
 
-def retrieve(domain: Domain, text: str, previous: str | None = None, k: int | None = None,
-             grounding: Any = None) -> Retrieved:
+def retrieve(domain: Domain, text: str, previous: str | None = None, k: int | None = None) -> Retrieved:
     """The ``k`` tasks ``text`` most likely means (``previous``: the robot's message before it)."""
     k = bounded_k(k)
     if len(domain.tasks) <= max(k, WHOLE):
         return Retrieved(tuple(domain.tasks), k, len(domain.tasks), "every task")
-    ranked, source = rank(domain, text, previous, grounding)
+    ranked, source = rank(domain, text, previous)
     return Retrieved(tuple(ranked[:k]), k, len(domain.tasks), source)
 
 
-def rank(domain: Domain, text: str, previous: str | None = None, grounding: Any = None) -> tuple[list[str], str]:
+def rank(domain: Domain, text: str, previous: str | None = None) -> tuple[list[str], str]:
     """Every task id, likeliest first, and how they were ranked."""
     from ..grounding import ground
     from ..grounding.words import overlap_words
 
-    g = grounding if grounding is not None else ground(text, domain, previous=previous)
+    g = ground(text, domain, previous=previous)
     ids = list(domain.tasks)
     score = dict.fromkeys(ids, 0.0)
     similarity, source = _similarities(domain, text)
