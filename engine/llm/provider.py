@@ -64,6 +64,7 @@ class LiteLLM(Backend):
         self.api_key = api_key or _default_key(model, api_base)
         self.timeout, self.temperature, self.num_retries = timeout, temperature, num_retries
         self.has_logprobs = model.startswith("embedded/")
+        self._window: tuple[int | None, str] | None = None
 
     def raw(self, node, messages, *, max_tokens, logprobs=False, schema=None) -> Raw:
         """The answer of the litellm model, within the timeout and the turn's deadline."""
@@ -103,7 +104,13 @@ class LiteLLM(Backend):
         return retrying(attempt)
 
     def context_window(self) -> tuple[int | None, str]:
-        """The model's context in tokens (None when unknown) and what sets it."""
+        """The model's context in tokens (None when unknown) and what sets it, looked up once per back end
+        (every call checks its prompt against it)."""
+        if self._window is None:
+            self._window = self._look_up_window()
+        return self._window
+
+    def _look_up_window(self) -> tuple[int | None, str]:
         if self.model.startswith("embedded/"):
             from .embedded import N_CTX
 
